@@ -56,7 +56,9 @@ erosim_module(geotech DEPENDS erosim_core muparser::muparser Eigen3::Eigen)
 erosim_module(dem DEPENDS erosim_geotech)
 erosim_module(mesh DEPENDS erosim_core)
 erosim_module(cfd DEPENDS erosim_mesh Eigen3::Eigen)
-erosim_module(cases DEPENDS erosim_geotech erosim_dem erosim_cfd)
+erosim_module(scour DEPENDS erosim_cfd erosim_geotech)
+erosim_module(cfddem DEPENDS erosim_cfd erosim_dem)
+erosim_module(cases DEPENDS erosim_geotech erosim_dem erosim_cfd erosim_scour erosim_cfddem)
 include(cmake/embed_demo.cmake)
 erosim_embed_demo_files(${PROJECT_BINARY_DIR}/generated/demo_data.cpp
   interpret/efa_table31_smooth.toml interpret/efa_table31_readings.csv
