@@ -2,8 +2,10 @@
 // A module that adds a registry appends its infos() here.
 #include "erosim/cases/catalogue.hpp"
 #include "erosim/cfd/turbulence.hpp"
+#include "erosim/cfddem/forces.hpp"
 #include "erosim/dem/contact.hpp"
 #include "erosim/geotech/erosion_function.hpp"
+#include "erosim/mesh/motion.hpp"
 
 namespace erosim::cases {
 
@@ -16,6 +18,8 @@ std::vector<core::ModelInfo> module_model_infos() {
   append(geotech::erosion_function_forms().infos());
   append(dem::contact_model_infos());
   append(cfd::turbulence_models().infos());
+  append(mesh::mesh_motion_solvers().infos());
+  append(cfddem::interphase_model_infos());
   return all;
 }
 
