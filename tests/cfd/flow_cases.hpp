@@ -3,6 +3,7 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "erosim/cfd/simple.hpp"
@@ -152,6 +153,127 @@ inline PipeFriction turbulent_pipe_at(double re, double rr, int ny, const Simple
   const double ut2 = Ub * Ub * colebrook(re, rr) / 8;
   o.roughness_height = rr * 2 * R;
   return turbulent_pipe(R, 2 * ut2 / R, nu, ny, o, c, Ub, monitor, grading);
+}
+
+/// turbulent_pipe with any registered model (by registry name), initialised from 5 % intensity and
+/// the length scale 0.07 R. k_wall_ratio uses the model's k (0 if it has none).
+inline PipeFriction turbulent_pipe_model(const std::string& model, double R, double G, double nu, int ny,
+                                         const TurbulenceOptions& o, const SimpleControls& c, double U_guess,
+                                         const std::function<void(const ResidualRecord&)>& monitor = {},
+                                         double grading = 1) {
+  const double L = 0.2 * R;
+  const mesh::BlockMesh2D bm = duct_section(L, R, 2, ny, true, grading);
+  const double theta = 5.0 * std::numbers::pi / 180;
+  const mesh::Mesh m = bm.wedge(theta);
+  FvMesh fv(m);
+  IncompressibleFlow flow(fv, nu);
+  flow.set_pressure_outlet("inlet", G * L);
+  flow.set_pressure_outlet("outlet", 0.0);
+  for (auto& u : flow.U.cells) u = Vec3{U_guess, 0, 0};
+  flow.U.correct_boundary();
+  const auto turb = turbulence_models().find(model)->make(flow, o);
+  turb->initialise(U_guess, 0.05, 0.07 * R);
+  const SimpleResult r = flow.solve_steady(c, monitor);
+  PipeFriction out;
+  out.iterations = r.iterations, out.converged = r.converged;
+  const auto& P = m.patches()[m.find_patch("outlet")];
+  double q = 0, area = 0;
+  for (label f = P.start; f < P.end(); ++f) q += flow.phi[f], area += m.face_mag_areas()[f];
+  const double Ub = q / area;
+  const double Rw = R * std::cos(0.5 * theta);
+  const auto& W = m.patches()[m.find_patch("wall")];
+  double tau = 0, yp = 0, aw = 0, kw = 0;
+  int nw = 0;
+  for (label f = W.start; f < W.end(); ++f) {
+    const double a = m.face_mag_areas()[f];
+    tau += norm(turb->wall_shear_stress(f, 1.0)) * a, yp += turb->y_plus(f) * a, aw += a;
+    if (const ScalarField* k = turb->turbulent_kinetic_energy()) kw += k->cells[m.owner()[f]], ++nw;
+  }
+  tau /= aw, yp /= aw;
+  out.reynolds = Ub * 2 * Rw / nu;
+  out.friction = 8 * tau / (Ub * Ub);
+  out.friction_force = 8 * (G * Rw / 2) / (Ub * Ub);
+  out.y_plus = yp;
+  const double ut2 = G * Rw / 2;
+  double umax = 0;
+  for (label i = 0; i < fv.n_cells(); ++i) {
+    umax = std::max(umax, flow.U.cells[i].x);
+    out.nu_t_max = std::max(out.nu_t_max, flow.nu_t[i] / (std::sqrt(ut2) * Rw));
+  }
+  out.k_wall_ratio = nw > 0 ? kw / nw / (ut2 / std::sqrt(0.09)) : 0.0;
+  out.centre_ratio = umax / Ub;
+  return out;
+}
+
+/// turbulent_pipe_at with any registered model.
+inline PipeFriction turbulent_pipe_model_at(const std::string& model, double re, double rr, int ny,
+                                            const SimpleControls& c, TurbulenceOptions o = {},
+                                            const std::function<void(const ResidualRecord&)>& monitor = {},
+                                            double grading = 1) {
+  const double R = 0.5, nu = 1e-5, Ub = re * nu / (2 * R);
+  const double ut2 = Ub * Ub * colebrook(re, rr) / 8;
+  o.roughness_height = rr * 2 * R;
+  return turbulent_pipe_model(model, R, 2 * ut2 / R, nu, ny, o, c, Ub, monitor, grading);
+}
+
+struct ChannelFlow {
+  double re_tau = 0;         ///< u_tau h / nu with u_tau from the force balance
+  double ub_plus = 0;        ///< U_b / u_tau, u_tau^2 = G h (imposed)
+  double cf = 0;             ///< tau_w / (rho U_b^2 / 2) with tau_w the wall treatment's mean
+  double cf_force = 0;       ///< the same from the force balance, 2 / U_b+^2
+  double uc_plus = 0;        ///< centreline velocity / u_tau
+  double y_plus = 0;         ///< mean y+ of the wall cells
+  std::vector<double> y, u;  ///< profile: wall distance and velocity of the cells (one column)
+  int iterations = 0;
+  bool converged = false;
+};
+
+/// Fully developed plane turbulent channel, half-height h (2D planar: the wall at y = h, symmetry
+/// at y = 0), a short segment (2 cells) driven by the kinematic pressure drop G L with fixed
+/// pressures at both ends and zero-gradient U, k, eps/omega (as turbulent_pipe). With the
+/// imposed u_tau = sqrt(G h): Re_tau = u_tau h / nu. `grading` < 1 refines towards the wall.
+inline ChannelFlow turbulent_channel(const std::string& model, double re_tau, int ny, const SimpleControls& c,
+                                     TurbulenceOptions o = {}, double grading = 1,
+                                     double ub_plus_guess = 18) {
+  const double h = 1.0, ut = 1.0, nu = ut * h / re_tau, G = ut * ut / h, L = 0.2 * h;
+  const mesh::BlockMesh2D bm = duct_section(L, h, 2, ny, true, grading);
+  const mesh::Mesh m = bm.planar(h / ny);
+  FvMesh fv(m);
+  IncompressibleFlow flow(fv, nu);
+  flow.set_pressure_outlet("inlet", G * L);
+  flow.set_pressure_outlet("outlet", 0.0);
+  const double U_guess = ub_plus_guess * ut;
+  for (auto& u : flow.U.cells) u = Vec3{U_guess, 0, 0};
+  flow.U.correct_boundary();
+  const auto turb = turbulence_models().find(model)->make(flow, o);
+  turb->initialise(U_guess, 0.05, 0.07 * 2 * h);
+  const SimpleResult r = flow.solve_steady(c);
+  ChannelFlow out;
+  out.iterations = r.iterations, out.converged = r.converged;
+  const auto& P = m.patches()[m.find_patch("outlet")];
+  double q = 0, area = 0;
+  for (label f = P.start; f < P.end(); ++f) q += flow.phi[f], area += m.face_mag_areas()[f];
+  const double Ub = q / area;
+  const auto& W = m.patches()[m.find_patch("wall")];
+  double tau = 0, yp = 0, aw = 0;
+  for (label f = W.start; f < W.end(); ++f) {
+    const double a = m.face_mag_areas()[f];
+    tau += norm(turb->wall_shear_stress(f, 1.0)) * a, yp += turb->y_plus(f) * a, aw += a;
+  }
+  tau /= aw, yp /= aw;
+  out.re_tau = re_tau;
+  out.ub_plus = Ub / ut;
+  out.cf = tau / (0.5 * Ub * Ub);
+  out.cf_force = ut * ut / (0.5 * Ub * Ub);
+  out.y_plus = yp;
+  double umax = 0;
+  for (label i = 0; i < fv.n_cells(); ++i) {
+    umax = std::max(umax, flow.U.cells[i].x);
+    if (m.cell_centres()[i].x < L / 2)
+      out.y.push_back(h - m.cell_centres()[i].y), out.u.push_back(flow.U.cells[i].x);
+  }
+  out.uc_plus = umax / ut;
+  return out;
 }
 
 }  // namespace erosim::cfd::testing

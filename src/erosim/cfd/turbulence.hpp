@@ -1,6 +1,9 @@
 #pragma once
 // Turbulence models for the incompressible RANS solver (SPEC §5.2), behind one interface and a
-// registry: `laminar`, `k_epsilon` (`realizable_k_epsilon` and `k_omega_sst` to come).
+// registry: `laminar`, `k_epsilon`, `realizable_k_epsilon`, `k_omega_sst`. Files: turbulence.cpp
+// (interface, k-epsilon family, registry), turbulence_realizable.cpp, turbulence_sst.cpp,
+// wall_treatment.hpp/.cpp (the law of the wall shared by all three), turbulence_common.hpp/.cpp
+// (fixing a cell value, bounding, strain invariants).
 //
 // Standard k-epsilon (Launder & Spalding 1974, "The numerical computation of turbulent flows",
 // Comput. Methods Appl. Mech. Eng. 3, 269-289; written as OpenFOAM's kEpsilon.C):
@@ -56,11 +59,59 @@
 //   eps = C_mu^{3/4} k^{3/2}/(kappa y), the wall-function value. Pipe results: y+ ~ 1-2 within 1 %
 //   of Colebrook (without the zone +100 %); a wall cell in the buffer layer (y+ 5-30) stays 5-11 %
 //   high (docs/validation.md §7).
+//
+// Realizable k-epsilon (Shih, Liou, Shabbir, Yang & Zhu 1995, Comput. Fluids 24:227; as OpenFOAM's
+// realizableKE.C), class RealizableKEpsilon:
+//   div(phi eps) - div((nu + nu_t/sigma_eps) grad eps) = C1 S eps - C2 eps^2/(k + sqrt(nu eps)),
+//   S = sqrt(2 S_ij S_ij), C1 = max(0.43, eta/(eta + 5)), eta = S k/eps, C2 1.9, sigma_k 1.0, sigma_eps 1.2;
+//   nu_t = C_mu k^2/eps, C_mu = 1/(A0 + A_s U* k/eps), A0 = 4.0 (Shih: 4.04), A_s = sqrt(6) cos(phi),
+//   phi = acos(sqrt(6) W)/3, W = S_ij S_jk S_ki/S~^3, S~ = sqrt(S_ij S_ij) (deviatoric S),
+//   U* = sqrt(S_ij S_ij + W_ij W_ij) (W_ij = skew grad U; inertial frame).
+// The k equation, the wall treatment (with C_mu 0.09 in the wall-cell epsilon) and the two-layer
+// zone (nu_t,2l with C_mu 0.09) are those of k_epsilon (class KEpsilonBase holds what they share).
+// In the equilibrium log layer (S k/eps = 1/sqrt(C_mu)) C_mu = 0.0905 and the eps equation gives
+// kappa^2 = sigma_eps (C2 sqrt(C_mu) - C1) -> kappa = 0.41: the same wall function applies.
+// Pipe results: 3-6 % below Colebrook at Re >= 1e5, 6-8 % rough (the standard model: 1-4 %); the
+// channel at Re_tau 590 within 1 % of the DNS (docs/validation.md §7).
+//
+// k-omega SST (Menter 1994, AIAA J. 32:1598; Menter, Kuntz & Langtry 2003, Turbulence Heat Mass
+// Transfer 4:625; as OpenFOAM's kOmegaSST, F3 off, incompressible), class KOmegaSST:
+//   div(phi k) - div((nu + alpha_k nu_t) grad k) = min(G, c1 beta* k omega) - beta* omega k
+//   div(phi w) - div((nu + alpha_w nu_t) grad w) = gamma min(2 S_ij S_ij, (c1/a1) beta* w max(a1 w, b1 F2 S))
+//                                                  - beta w^2 + (1 - F1) CD_kw
+//   CD_kw = 2 alpha_w2 grad k . grad w / w,  nu_t = a1 k / max(a1 w, b1 F2 S),  S = sqrt(2 S_ij S_ij),
+//   F1 = tanh(arg1^4), arg1 = min(min(max(sqrt(k)/(beta* w y), 500 nu/(y^2 w)), 4 alpha_w2 k/(CD+ y^2)), 10),
+//   CD+ = max(CD_kw, 1e-10), F2 = tanh(arg2^2), arg2 = min(max(2 sqrt(k)/(beta* w y), 500 nu/(y^2 w)), 100),
+//   y = Mesh::wall_distance() (no wall: F1 = F2 = 0), each constant phi = F1 phi1 + (1 - F1) phi2:
+//   alpha_k 0.85/1.0, alpha_w 0.5/0.856, beta 0.075/0.0828, gamma 5/9/0.44, beta* 0.09, a1 0.31,
+//   b1 1, c1 10. The cross-diffusion is implicit where it is a sink (OpenFOAM SuSp).
+// Walls (any y+, OpenFOAM omegaWallFunction style): the shear, the wall-face nu_t and the wall-cell
+// production from the law of the wall of k_epsilon (Spalding + Cebeci-Bradshaw roughness function),
+// but measured from the virtual origin d0 below the wall (spalding_u_tau, origin_shift): the log law
+// of rough walls reads u+ = ln(E (y+ + d0+)/f_r)/kappa with d0+ = (f_r - 1)/E (fully rough:
+// u = (u_tau/kappa) ln((y + z0)/z0), z0 = C_s k_s/E = 0.033 k_s), which has a solution for every y,
+// also for wall cells inside the roughness of a wall-resolved mesh (k_epsilon's unshifted law has none
+// for y < z0); identical for smooth walls. k zero gradient. Omega fixed in the wall cell at
+// sqrt(w_vis^2 + w_log^2) (binomial2 blending) with
+//   w_vis = 6 nu / (beta1 (y + y_R)^2)              the viscous-sublayer solution (Wilcox 2006, ch. 4),
+//   w_log = u_tau / (sqrt(beta*) kappa (y + d0))    the log layer, from the same origin as the velocity.
+// Smooth walls: y_R = d0 = 0. Rough walls: y_R makes w_vis(0) equal to Wilcox's (1988, AIAA J.
+// 26:1299) rough-wall value w_w = u_tau^2 S_R/nu, S_R = (50/k_s+)^2 (k_s+ < 25), 100/k_s+ (above),
+// y_R = sqrt(6 nu/(beta1 w_w)); w_log(0) = u_tau/(sqrt(beta*) kappa d0) is Knopp, Eisfeld & Calvo's
+// (2009, Int. J. Heat Fluid Flow 30:54) rough-wall omega with their d0 = 0.03 k_s (ours 0.033 k_s).
+// Both shifts vanish smoothly as k_s+ -> 0. Measured (docs/validation.md §7): smooth pipe within
+// 1-4.4 % of Colebrook (log-layer meshes, wall-resolved with the first cell at y+ <= 1); rough pipe
+// on log-layer meshes 3.5-5.7 % low (the origin shift lowers f by 1-5 % against the unshifted law);
+// wall-resolved meshes need the first cell centre at y+ <= 1 (with the cell-fixed omega the next
+// cells' omega is over-predicted on coarser wall cells: f 8-9 % low at y+ 1.5-2.5); rough
+// wall-resolved meshes run (any y+) but give f 5-14 % low.
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "erosim/cfd/simple.hpp"
+#include "erosim/cfd/turbulence_common.hpp"
+#include "erosim/cfd/wall_treatment.hpp"
 #include "erosim/core/registry.hpp"
 
 namespace erosim::cfd {
@@ -71,11 +122,12 @@ struct TurbulenceOptions {
   double E = 9.8;                     ///< log-law constant (B = ln E / kappa)
   double roughness_constant = 0.327;  ///< C_s of the roughness function (E/30, see above)
   double alpha = 0.7;                 ///< under-relaxation of the turbulence equations
-  /// Two-layer near-wall zone (k-epsilon): where Re_y = sqrt(k) y / nu < 200 and off the wall
-  /// cells, eps = k^{3/2}/l_eps and nu_t blended towards C_mu sqrt(k) l_mu (see KEpsilon).
+  /// Two-layer near-wall zone (k-epsilon models): where Re_y = sqrt(k) y / nu < 200 and off the
+  /// wall cells, eps = k^{3/2}/l_eps and nu_t blended towards C_mu sqrt(k) l_mu (see KEpsilon).
   bool two_layer = true;
   Convection convection = Convection::upwind;
   SolverControls solver{"pbicgstab", "diagonal", 1e-12, 0.1, 200};
+  WallLawConstants wall_law() const { return {kappa, E, roughness_height, roughness_constant}; }
 };
 
 class TurbulenceModel {
@@ -86,6 +138,11 @@ class TurbulenceModel {
   /// nu_t (cells) and nu_t_boundary (wall faces from the wall treatment). Returns the largest
   /// initial residual of its equations (0 for laminar).
   virtual double correct() = 0;
+  /// Uniform initial state from a turbulence intensity I and a length scale l: k = 1.5 (I U)^2 and
+  /// eps = C_mu^{3/4} k^{3/2}/l or omega = k^{1/2}/(C_mu^{1/4} l). No-op for laminar.
+  virtual void initialise(double /*velocity*/, double /*intensity*/, double /*length*/) {}
+  /// Turbulent kinetic energy (nullptr for laminar).
+  virtual const ScalarField* turbulent_kinetic_energy() const { return nullptr; }
   /// Turbulent viscosity per cell (m^2/s).
   const std::vector<double>& nu_t() const { return flow_->nu_t; }
   /// Wall shear stress on wall face f (Pa for density rho): the wall treatment's tau_w along the
@@ -106,44 +163,115 @@ class Laminar final : public TurbulenceModel {
   double correct() override { return 0.0; }
 };
 
-class KEpsilon final : public TurbulenceModel {
+/// What the standard and the realizable k-epsilon share: the k equation, the wall treatment, the
+/// two-layer zone and the solution sequence. The models differ in C_mu and the epsilon sources.
+class KEpsilonBase : public TurbulenceModel {
  public:
-  static constexpr double Cmu = 0.09, C1 = 1.44, C2 = 1.92, sigma_k = 1.0, sigma_eps = 1.3;
+  /// Equilibrium C_mu of the wall treatment, the two-layer zone and the initial state (both models).
+  static constexpr double Cmu = 0.09;
   static constexpr double k_min = 1e-14, eps_min = 1e-14;
   static constexpr double two_layer_re_y = 200;
 
-  KEpsilon(IncompressibleFlow& flow, const TurbulenceOptions& options);
-  std::string name() const override { return "k_epsilon"; }
   double correct() override;
   double y_plus(label f) const override;
-
-  /// Uniform initial state from a turbulence intensity and a length scale:
-  /// k = 1.5 (I U)^2, eps = C_mu^{3/4} k^{3/2} / l.
-  void initialise(double velocity, double intensity, double length);
+  void initialise(double velocity, double intensity, double length) override;
+  const ScalarField* turbulent_kinetic_energy() const override { return &k; }
   /// Friction velocity of wall face f from the last correct().
   double u_tau(label f) const { return u_tau_[f - flow_->fv().n_internal()]; }
 
   ScalarField k, epsilon;
 
- private:
-  void wall_functions(std::vector<double>& G, std::vector<double>& eps_wall, std::vector<char>& is_wall_cell);
+ protected:
+  KEpsilonBase(IncompressibleFlow& flow, const TurbulenceOptions& options, double sigma_k, double sigma_eps);
+  /// C_mu per cell of the high-Re nu_t = C_mu k^2/eps.
+  virtual void cmu(const turbulence_detail::StrainInvariants& inv, std::vector<double>& c) const = 0;
+  /// Epsilon equation sources: explicit su and implicit sink coefficient sp (per unit volume, the
+  /// sink being sp eps), given the production G.
+  virtual void epsilon_sources(const turbulence_detail::StrainInvariants& inv, const std::vector<double>& G,
+                               std::vector<double>& su, std::vector<double>& sp) const = 0;
+  /// nu_t from k, epsilon and the current velocity gradient (call at the end of the constructor).
   void update_nu_t();
-  double l_eps(double k_cell, double y) const;
 
   TurbulenceOptions opt_;
+
+ private:
+  void update_nu_t(const turbulence_detail::StrainInvariants& inv);
+  double l_eps(double k_cell, double y) const;
+
+  double sigma_k_, sigma_eps_;
   std::unique_ptr<LinearSolver> solver_;
   std::vector<double> u_tau_;  ///< per boundary face (wall faces only)
 };
 
-/// u_tau from Spalding's law for tangential slip U_t at distance y (kinematic viscosity nu) with the
-/// log-law constant E and the roughness factor fr (1 smooth).
-double spalding_u_tau(double U_t, double y, double nu, double kappa, double E, double fr = 1.0);
-/// The roughness factor f_r = exp(kappa dB) of the log law for k_s+ and C_s (Cebeci & Bradshaw 1977).
-double roughness_factor(double ks_plus, double Cs);
+/// Standard k-epsilon (Launder & Spalding 1974).
+class KEpsilon final : public KEpsilonBase {
+ public:
+  static constexpr double C1 = 1.44, C2 = 1.92, sigma_k = 1.0, sigma_eps = 1.3;
+
+  KEpsilon(IncompressibleFlow& flow, const TurbulenceOptions& options);
+  std::string name() const override { return "k_epsilon"; }
+
+ private:
+  void cmu(const turbulence_detail::StrainInvariants& inv, std::vector<double>& c) const override;
+  void epsilon_sources(const turbulence_detail::StrainInvariants& inv, const std::vector<double>& G,
+                       std::vector<double>& su, std::vector<double>& sp) const override;
+};
+
+/// Realizable k-epsilon (Shih, Liou, Shabbir, Yang & Zhu 1995), see the header comment.
+class RealizableKEpsilon final : public KEpsilonBase {
+ public:
+  static constexpr double A0 = 4.0, C2 = 1.9, sigma_k = 1.0, sigma_eps = 1.2;
+
+  RealizableKEpsilon(IncompressibleFlow& flow, const TurbulenceOptions& options);
+  std::string name() const override { return "realizable_k_epsilon"; }
+  /// Shih et al. (1995) C_mu = 1/(A0 + A_s U* k/eps) from the strain and rotation invariants
+  /// (S_ij S_ij, W_ij W_ij, S_ij S_jk S_ki of the deviatoric S).
+  static double realizable_cmu(double S2, double O2, double SSS, double k_over_eps);
+
+ private:
+  void cmu(const turbulence_detail::StrainInvariants& inv, std::vector<double>& c) const override;
+  void epsilon_sources(const turbulence_detail::StrainInvariants& inv, const std::vector<double>& G,
+                       std::vector<double>& su, std::vector<double>& sp) const override;
+};
+
+/// k-omega SST (Menter 1994; Menter, Kuntz & Langtry 2003), see the header comment.
+class KOmegaSST final : public TurbulenceModel {
+ public:
+  static constexpr double alpha_k1 = 0.85, alpha_k2 = 1.0, alpha_omega1 = 0.5, alpha_omega2 = 0.856;
+  static constexpr double gamma1 = 5.0 / 9.0, gamma2 = 0.44, beta1 = 0.075, beta2 = 0.0828;
+  static constexpr double beta_star = 0.09, a1 = 0.31, b1 = 1.0, c1 = 10.0;
+  static constexpr double k_min = 1e-14, omega_min = 1e-14;
+
+  KOmegaSST(IncompressibleFlow& flow, const TurbulenceOptions& options);
+  std::string name() const override { return "k_omega_sst"; }
+  double correct() override;
+  double y_plus(label f) const override;
+  void initialise(double velocity, double intensity, double length) override;
+  const ScalarField* turbulent_kinetic_energy() const override { return &k; }
+  double u_tau(label f) const { return u_tau_[f - flow_->fv().n_internal()]; }
+  /// The wall-cell omega of the wall treatment for wall distance y, friction velocity u_tau and the
+  /// law's roughness state (f_r, k_s+): smooth sqrt(omega_vis^2 + omega_log^2) with
+  /// omega_vis = 6 nu/(beta1 y^2), omega_log = u_tau/(sqrt(C_mu) kappa y); rough walls shift both
+  /// (see the header comment).
+  static double wall_omega(double y, double u_tau, double nu, double kappa, double E, double fr,
+                           double ks_plus);
+  /// Wilcox (2006) rough-wall S_R = omega_w nu / u_tau^2: (50/k_s+)^2 below k_s+ = 25, 100/k_s+ above.
+  static double wilcox_SR(double ks_plus);
+
+  ScalarField k, omega;
+  std::vector<double> F1, F2;  ///< blending functions per cell (last correct())
+
+ private:
+  void update_nu_t(const std::vector<double>& S2);
+
+  TurbulenceOptions opt_;
+  std::unique_ptr<LinearSolver> solver_;
+  std::vector<double> u_tau_;
+};
 
 using TurbulenceModelRegistry =
     core::Registry<TurbulenceModel, IncompressibleFlow&, const TurbulenceOptions&>;
-/// `laminar`, `k_epsilon`; registered in turbulence.cpp.
+/// `laminar`, `k_epsilon`, `realizable_k_epsilon`, `k_omega_sst`; registered in turbulence.cpp.
 const TurbulenceModelRegistry& turbulence_models();
 
 }  // namespace erosim::cfd
