@@ -2,3 +2,9 @@
 # the LIGGGHTS peer on the same initial condition, and prints the ratio.
 add_executable(dem_settle dem_settle.cpp)
 target_link_libraries(dem_settle PRIVATE erosim_dem)
+# bench/flow_profile: steady-solver profile (JET or k-epsilon pipe), time per SIMPLE iteration.
+add_executable(flow_profile flow_profile.cpp)
+target_link_libraries(flow_profile PRIVATE erosim_cfd)
+# bench/flow_jet.sh: steady JET (4 m/s, default mesh) against OpenFOAM simpleFoam on the same mesh.
+add_executable(flow_jet flow_jet.cpp)
+target_link_libraries(flow_jet PRIVATE erosim_cfd)

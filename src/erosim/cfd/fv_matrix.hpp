@@ -146,11 +146,13 @@ class FvMatrix {
   /// the largest normalisation factor among them), per component; 0 for unsolved ones.
   T residual() const {
     T r = Traits<T>::zero();
-    std::array<SparseMatrix, 3> A;
-    std::array<Eigen::VectorXd, 3> b, x;
-    const double factor = gather(A, b, x);
+    Workspace w(*this);
+    const double factor = common_factor(w);
     for (int k = 0; k < Traits<T>::n; ++k)
-      if (solved(k)) Traits<T>::set(r, k, normalised_residual(A[k], b[k], x[k], factor));
+      if (solved(k)) {
+        w.load(*this, k);
+        Traits<T>::set(r, k, normalised_residual(w.A, w.b, w.x, factor));
+      }
     return r;
   }
 
@@ -158,38 +160,64 @@ class FvMatrix {
   /// performance of each component (unsolved components report zero).
   std::vector<SolverPerformance> solve(const LinearSolver& solver) {
     std::vector<SolverPerformance> perf(Traits<T>::n);
-    std::array<SparseMatrix, 3> A;
-    std::array<Eigen::VectorXd, 3> b, x;
-    const double factor = gather(A, b, x);
+    Workspace w(*this);
+    const double factor = Traits<T>::n > 1 ? common_factor(w) : 0.0;
     const label n = fv().n_cells();
+    // Laplacians are negative definite in this sign convention: CG wants them positive. The
+    // normalisation factor is invariant under the sign change (it is made of absolute values).
+    int first = 0;
+    while (first < Traits<T>::n && !solved(first)) ++first;
+    if (n > 0 && first < Traits<T>::n && diag_of(0, first) < 0) w.negate(fv());
     for (int k = 0; k < Traits<T>::n; ++k) {
       if (!solved(k)) {
         for (auto& v : psi_->cells) Traits<T>::set(v, k, 0.0);
         continue;
       }
-      // Laplacians are negative definite in this sign convention: CG wants them positive.
-      if (n > 0 && A[k].coeff(0, 0) < 0) A[k] = -A[k], b[k] = -b[k];
-      perf[k] = solver.solve(A[k], b[k], x[k], factor);
-      for (label c = 0; c < n; ++c) Traits<T>::set(psi_->cells[c], k, x[k][c]);
+      w.load(*this, k);
+      perf[k] = solver.solve(w.A, w.b, w.x, factor);
+      for (label c = 0; c < n; ++c) Traits<T>::set(psi_->cells[c], k, w.x[c]);
     }
     psi_->correct_boundary();
     return perf;
   }
 
  private:
-  // Matrices and vectors of the solved components; returns the common normalisation factor.
-  double gather(std::array<SparseMatrix, 3>& A, std::array<Eigen::VectorXd, 3>& b,
-                std::array<Eigen::VectorXd, 3>& x) const {
-    const label n = fv().n_cells();
-    double factor = 0;
-    for (int k = 0; k < Traits<T>::n; ++k) {
-      if (!solved(k)) continue;
-      matrix(k, A[k]);
-      b[k].resize(n), x[k].resize(n);
-      for (label c = 0; c < n; ++c)
-        b[k][c] = Traits<T>::get(source[c], k), x[k][c] = Traits<T>::get(psi_->cells[c], k);
-      factor = std::max(factor, norm_factor(A[k], b[k], x[k]));
+  // One CSR matrix on the mesh pattern shared by the components (they differ only in the
+  // diagonal), with the right-hand side and the solution of the current component.
+  struct Workspace {
+    SparseMatrix A;
+    Eigen::VectorXd b, x;
+    double sign = 1.0;
+    explicit Workspace(const FvMatrix& M) : A(M.fv().pattern()), b(M.fv().n_cells()), x(M.fv().n_cells()) {
+      const FvMesh& f = M.fv();
+      double* v = A.valuePtr();
+      for (label i = 0; i < f.n_internal(); ++i)
+        v[f.upper_pos(i)] = M.upper[i], v[f.lower_pos(i)] = M.lower[i];
     }
+    void negate(const FvMesh& f) {
+      sign = -sign;
+      double* v = A.valuePtr();
+      for (label i = 0; i < f.n_internal(); ++i)
+        v[f.upper_pos(i)] = -v[f.upper_pos(i)], v[f.lower_pos(i)] = -v[f.lower_pos(i)];
+    }
+    void load(const FvMatrix& M, int k) {
+      const FvMesh& f = M.fv();
+      double* v = A.valuePtr();
+      const auto& psi = M.psi_->cells;
+      for (label c = 0; c < f.n_cells(); ++c) {
+        v[f.diag_pos(c)] = sign * M.diag_of(c, k);
+        b[c] = sign * Traits<T>::get(M.source[c], k);
+        x[c] = Traits<T>::get(psi[c], k);
+      }
+    }
+  };
+  double common_factor(Workspace& w) const {
+    double factor = 0;
+    for (int k = 0; k < Traits<T>::n; ++k)
+      if (solved(k)) {
+        w.load(*this, k);
+        factor = std::max(factor, norm_factor(w.A, w.b, w.x));
+      }
     return factor;
   }
 

@@ -1,99 +1,575 @@
 #include "erosim/cfd/linear_solver.hpp"
 
-#include <Eigen/IterativeLinearSolvers>
+#include <omp.h>
+
+#include <Eigen/SparseCholesky>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace erosim::cfd {
 
+namespace {
+
+constexpr double small = 1e-20;    // OpenFOAM SMALL: guards divisions
+constexpr double vsmall = 1e-300;  // OpenFOAM VSMALL: breakdown of BiCGStab
+constexpr int max_blocks = 64;
+
+// Rows cut into B contiguous blocks: one per thread for problems large enough to pay for the
+// threads, one otherwise. Every threaded loop and reduction runs over these blocks, so the result
+// depends on B (the thread count) but not on the scheduling.
+struct Blocks {
+  int n = 0, B = 1;
+  Blocks(int n_, int threads) : n(n_), B(std::clamp(std::min(threads, n_ / 2048), 1, max_blocks)) {}
+  int lo(int b) const { return static_cast<int>(static_cast<long long>(n) * b / B); }
+};
+
+template <class F>
+double reduce(const Blocks& bl, F&& f) {
+  double part[max_blocks];
+#pragma omp parallel for schedule(static, 1) if (bl.B > 1)
+  for (int b = 0; b < bl.B; ++b) part[b] = f(bl.lo(b), bl.lo(b + 1));
+  double s = 0;
+  for (int b = 0; b < bl.B; ++b) s += part[b];
+  return s;
+}
+
+template <class F>
+void for_blocks(const Blocks& bl, F&& f) {
+#pragma omp parallel for schedule(static, 1) if (bl.B > 1)
+  for (int b = 0; b < bl.B; ++b) f(bl.lo(b), bl.lo(b + 1));
+}
+
+void spmv_rows(const SparseMatrix& A, const double* x, double* y, int lo, int hi) {
+  const int* rp = A.outerIndexPtr();
+  const int* ci = A.innerIndexPtr();
+  const double* v = A.valuePtr();
+  for (int i = lo; i < hi; ++i) {
+    double s = 0;
+    for (int k = rp[i]; k < rp[i + 1]; ++k) s += v[k] * x[ci[k]];
+    y[i] = s;
+  }
+}
+
+// Normalisation factor (OpenFOAM lduMatrix::normFactor) given A x (Ax) and the residual terms.
+double norm_factor_impl(const SparseMatrix& A, const double* b, const double* x, const double* Ax,
+                        const Blocks& bl) {
+  const int n = bl.n;
+  const double xbar = n ? reduce(bl,
+                                 [&](int lo, int hi) {
+                                   double s = 0;
+                                   for (int i = lo; i < hi; ++i) s += x[i];
+                                   return s;
+                                 }) /
+                              n
+                        : 0.0;
+  const int* rp = A.outerIndexPtr();
+  const double* v = A.valuePtr();
+  return reduce(bl,
+                [&](int lo, int hi) {
+                  double s = 0;
+                  for (int i = lo; i < hi; ++i) {
+                    double rs = 0;
+                    for (int k = rp[i]; k < rp[i + 1]; ++k) rs += v[k];
+                    const double axbar = rs * xbar;
+                    s += std::abs(Ax[i] - axbar) + std::abs(b[i] - axbar);
+                  }
+                  return s;
+                }) +
+         small;
+}
+
+// ---- preconditioners ----
+class Preconditioner {
+ public:
+  virtual ~Preconditioner() = default;
+  virtual void setup(const SparseMatrix& A, const Blocks& bl) = 0;
+  /// w = M^-1 r
+  virtual void apply(const SparseMatrix& A, const double* r, double* w, const Blocks& bl) const = 0;
+};
+
+class Diagonal final : public Preconditioner {
+  std::vector<double> rD_;
+
+ public:
+  void setup(const SparseMatrix& A, const Blocks& bl) override {
+    rD_.resize(bl.n);
+    const int* rp = A.outerIndexPtr();
+    const int* ci = A.innerIndexPtr();
+    const double* v = A.valuePtr();
+    for_blocks(bl, [&](int lo, int hi) {
+      for (int i = lo; i < hi; ++i) {
+        double d = 0;
+        for (int k = rp[i]; k < rp[i + 1]; ++k)
+          if (ci[k] == i) d = v[k];
+        rD_[i] = d != 0 ? 1.0 / d : 1.0;
+      }
+    });
+  }
+  void apply(const SparseMatrix&, const double* r, double* w, const Blocks& bl) const override {
+    for_blocks(bl, [&](int lo, int hi) {
+      for (int i = lo; i < hi; ++i) w[i] = rD_[i] * r[i];
+    });
+  }
+};
+
+// DIC / DILU (OpenFOAM DICPreconditioner / DILUPreconditioner) on a structurally symmetric CSR
+// matrix, block-wise over the thread blocks.
+class Dilu final : public Preconditioner {
+  std::vector<double> rD_;
+  std::vector<int> diag_, tpos_;  // position of a_ii; position of a_ji for each entry a_ij
+
+ public:
+  void setup(const SparseMatrix& A, const Blocks& bl) override {
+    const int n = bl.n;
+    const int* rp = A.outerIndexPtr();
+    const int* ci = A.innerIndexPtr();
+    const double* v = A.valuePtr();
+    diag_.resize(n), tpos_.resize(A.nonZeros());
+    // Transposed positions in one pass: row j's entries (j, i > j) are met in increasing i while
+    // the rows i are swept in order, so a cursor per row finds them.
+    std::vector<int>& cur = scratch_;
+    cur.resize(n);
+    for (int i = 0; i < n; ++i) {
+      int k = rp[i];
+      while (k < rp[i + 1] && ci[k] < i) ++k;
+      diag_[i] = (k < rp[i + 1] && ci[k] == i) ? k : -1;
+      cur[i] = diag_[i] >= 0 ? k + 1 : k;
+    }
+    for (int i = 0; i < n; ++i)
+      for (int k = rp[i]; k < rp[i + 1] && ci[k] < i; ++k) {
+        const int j = ci[k];
+        int t = cur[j];
+        if (t >= rp[j + 1] || ci[t] != i) {  // not structurally symmetric here: search
+          const int* it = std::lower_bound(ci + rp[j], ci + rp[j + 1], i);
+          t = (it != ci + rp[j + 1] && *it == i) ? static_cast<int>(it - ci) : -1;
+        } else {
+          ++cur[j];
+        }
+        tpos_[k] = t;
+        if (t >= 0) tpos_[t] = k;
+      }
+    rD_.resize(n);
+    for_blocks(bl, [&](int lo, int hi) {
+      for (int i = lo; i < hi; ++i) {
+        double d = diag_[i] >= 0 ? v[diag_[i]] : 0.0;
+        for (int k = rp[i]; k < rp[i + 1] && ci[k] < i; ++k) {
+          const int j = ci[k];
+          if (j < lo || tpos_[k] < 0) continue;
+          d -= v[k] * v[tpos_[k]] * rD_[j];
+        }
+        rD_[i] = std::abs(d) > vsmall ? 1.0 / d : 1.0;
+      }
+    });
+  }
+  void apply(const SparseMatrix& A, const double* r, double* w, const Blocks& bl) const override {
+    const int* rp = A.outerIndexPtr();
+    const int* ci = A.innerIndexPtr();
+    const double* v = A.valuePtr();
+    for_blocks(bl, [&](int lo, int hi) {
+      // (D + L) y = r
+      for (int i = lo; i < hi; ++i) {
+        double s = r[i];
+        for (int k = rp[i]; k < rp[i + 1] && ci[k] < i; ++k)
+          if (ci[k] >= lo) s -= v[k] * w[ci[k]];
+        w[i] = rD_[i] * s;
+      }
+      // (D + U) w = D y
+      for (int i = hi - 1; i >= lo; --i) {
+        double s = 0;
+        for (int k = rp[i + 1] - 1; k >= rp[i] && ci[k] > i; --k)
+          if (ci[k] < hi) s += v[k] * w[ci[k]];
+        w[i] -= rD_[i] * s;
+      }
+    });
+  }
+
+ private:
+  std::vector<int> scratch_;
+};
+
+// Algebraic multigrid V-cycle by pairwise aggregation (the agglomeration of OpenFOAM's GAMG;
+// Notay 2010, ETNA 37:123, double pairwise aggregation): every level pairs each row with its most
+// strongly (most negatively) coupled free neighbour, twice, so a coarse unknown is the sum of
+// about four fine ones; the coarse matrix is P^T A P with piecewise-constant P (the sum of the
+// aggregate's couplings). Smoother: one forward Gauss-Seidel sweep before and one backward sweep
+// after the coarse correction, which keeps the V-cycle symmetric (usable inside CG); the
+// coarsest level (< 64 rows) is solved directly. Sequential (Gauss-Seidel), so deterministic.
+class Amg final : public Preconditioner {
+  struct Level {
+    SparseMatrix A;
+    std::vector<double> rD;
+    std::vector<int> agg;  // fine row -> coarse row (empty on the coarsest level)
+    mutable std::vector<double> r, e, rc, ec;
+  };
+  std::vector<Level> levels_;
+  const SparseMatrix* fine_ = nullptr;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> coarse_;
+  bool coarse_ok_ = false;
+
+  static std::vector<int> pair(const SparseMatrix& A, const std::vector<int>* prior, int& nc) {
+    const int n = static_cast<int>(A.rows());
+    const int* rp = A.outerIndexPtr();
+    const int* ci = A.innerIndexPtr();
+    const double* v = A.valuePtr();
+    std::vector<int> agg(n, -1);
+    nc = 0;
+    (void)prior;
+    for (int i = 0; i < n; ++i) {
+      if (agg[i] >= 0) continue;
+      int best = -1;
+      double bv = 0;
+      for (int k = rp[i]; k < rp[i + 1]; ++k) {
+        const int j = ci[k];
+        if (j == i || agg[j] >= 0) continue;
+        if (-v[k] > bv) bv = -v[k], best = j;
+      }
+      if (best >= 0) {
+        agg[i] = agg[best] = nc++;
+        continue;
+      }
+      // No free neighbour: join the most strongly coupled aggregate, or stay alone.
+      int to = -1;
+      bv = 0;
+      for (int k = rp[i]; k < rp[i + 1]; ++k) {
+        const int j = ci[k];
+        if (j != i && -v[k] > bv) bv = -v[k], to = agg[j];
+      }
+      agg[i] = to >= 0 ? to : nc++;
+    }
+    return agg;
+  }
+  static SparseMatrix galerkin(const SparseMatrix& A, const std::vector<int>& agg, int nc) {
+    std::vector<Eigen::Triplet<double, int>> t;
+    t.reserve(A.nonZeros());
+    const int n = static_cast<int>(A.rows());
+    const int* rp = A.outerIndexPtr();
+    const int* ci = A.innerIndexPtr();
+    const double* v = A.valuePtr();
+    for (int i = 0; i < n; ++i)
+      for (int k = rp[i]; k < rp[i + 1]; ++k) t.emplace_back(agg[i], agg[ci[k]], v[k]);
+    SparseMatrix C(nc, nc);
+    C.setFromTriplets(t.begin(), t.end());
+    C.makeCompressed();
+    return C;
+  }
+  static void diag_inverse(const SparseMatrix& A, std::vector<double>& rD) {
+    const int n = static_cast<int>(A.rows());
+    rD.assign(n, 1.0);
+    for (int i = 0; i < n; ++i)
+      for (SparseMatrix::InnerIterator it(A, i); it; ++it)
+        if (it.col() == i && it.value() != 0) rD[i] = 1.0 / it.value();
+  }
+  // One Gauss-Seidel sweep on A e = r, forward or backward.
+  static void gauss_seidel(const SparseMatrix& A, const std::vector<double>& rD, const double* r, double* e,
+                           bool forward) {
+    const int n = static_cast<int>(A.rows());
+    const int* rp = A.outerIndexPtr();
+    const int* ci = A.innerIndexPtr();
+    const double* v = A.valuePtr();
+    for (int s = 0; s < n; ++s) {
+      const int i = forward ? s : n - 1 - s;
+      double sum = r[i];
+      for (int k = rp[i]; k < rp[i + 1]; ++k)
+        if (ci[k] != i) sum -= v[k] * e[ci[k]];
+      e[i] = rD[i] * sum;
+    }
+  }
+  void cycle(std::size_t l, const double* r, double* e) const {
+    const Level& L = levels_[l];
+    const SparseMatrix& A = l == 0 ? *fine_ : L.A;
+    const int n = static_cast<int>(A.rows());
+    if (L.agg.empty()) {  // coarsest
+      if (coarse_ok_) {
+        Eigen::Map<const Eigen::VectorXd> rv(r, n);
+        Eigen::Map<Eigen::VectorXd>(e, n) = coarse_.solve(rv);
+      } else {
+        std::fill(e, e + n, 0.0);
+        for (int s = 0; s < 20; ++s) gauss_seidel(A, L.rD, r, e, s % 2 == 0);
+      }
+      return;
+    }
+    std::fill(e, e + n, 0.0);
+    gauss_seidel(A, L.rD, r, e, true);
+    spmv_rows(A, e, L.r.data(), 0, n);
+    const Level& C = levels_[l + 1];
+    const int nc = static_cast<int>(C.A.rows());
+    std::fill(L.rc.begin(), L.rc.end(), 0.0);
+    for (int i = 0; i < n; ++i) L.rc[L.agg[i]] += r[i] - L.r[i];
+    L.ec.resize(nc);
+    cycle(l + 1, L.rc.data(), L.ec.data());
+    for (int i = 0; i < n; ++i) e[i] += L.ec[L.agg[i]];
+    gauss_seidel(A, L.rD, r, e, false);
+  }
+
+ public:
+  void setup(const SparseMatrix& A, const Blocks&) override {
+    fine_ = &A;
+    levels_.clear();
+    levels_.emplace_back();
+    diag_inverse(A, levels_[0].rD);
+    const SparseMatrix* cur = &A;
+    while (cur->rows() > 64 && levels_.size() < 30) {
+      int n1 = 0, n2 = 0;
+      const std::vector<int> a1 = pair(*cur, nullptr, n1);
+      const SparseMatrix A1 = galerkin(*cur, a1, n1);
+      const std::vector<int> a2 = pair(A1, nullptr, n2);
+      Level& L = levels_.back();
+      L.agg.resize(a1.size());
+      for (std::size_t i = 0; i < a1.size(); ++i) L.agg[i] = a2[a1[i]];
+      L.r.resize(cur->rows());
+      L.rc.resize(n2);
+      if (n2 >= cur->rows()) {  // no coarsening possible
+        L.agg.clear();
+        break;
+      }
+      Level next;
+      next.A = galerkin(A1, a2, n2);
+      diag_inverse(next.A, next.rD);
+      levels_.push_back(std::move(next));
+      cur = &levels_.back().A;
+    }
+    const SparseMatrix& Ac = levels_.size() == 1 ? A : levels_.back().A;
+    coarse_.compute(Eigen::SparseMatrix<double>(Ac));
+    coarse_ok_ = coarse_.info() == Eigen::Success;
+  }
+  void apply(const SparseMatrix&, const double* r, double* w, const Blocks&) const override {
+    cycle(0, r, w);
+  }
+};
+
+std::unique_ptr<Preconditioner> make_preconditioner(const std::string& name) {
+  if (name == "diagonal" || name == "jacobi") return std::make_unique<Diagonal>();
+  if (name == "gamg" || name == "amg") return std::make_unique<Amg>();
+  return std::make_unique<Dilu>();
+}
+
+class Krylov : public LinearSolver {
+ public:
+  explicit Krylov(SolverControls c) : c_(std::move(c)), precond_(make_preconditioner(c_.preconditioner)) {}
+
+ protected:
+  // r = b - A x, the normalisation factor and the initial residual.
+  bool start(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x, double& factor,
+             SolverPerformance& perf, double* r, double* w, const Blocks& bl) const {
+    const int n = bl.n;
+    for_blocks(bl, [&](int lo, int hi) { spmv_rows(A, x.data(), w, lo, hi); });
+    if (!(factor > 0)) factor = norm_factor_impl(A, b.data(), x.data(), w, bl);
+    for_blocks(bl, [&](int lo, int hi) {
+      for (int i = lo; i < hi; ++i) r[i] = b[i] - w[i];
+    });
+    perf.initial_residual = linalg::sum_abs(r, n) / factor;
+    perf.final_residual = perf.initial_residual;
+    target_ = std::max(c_.tolerance, c_.rel_tol * perf.initial_residual);
+    if (perf.initial_residual <= target_ || n == 0) {
+      perf.converged = true;
+      return false;
+    }
+    return true;
+  }
+  bool done(double res) const { return res <= target_; }
+
+  SolverControls c_;
+  std::unique_ptr<Preconditioner> precond_;
+  mutable std::vector<double> work_;
+  mutable double target_ = 0;
+};
+
+class Pcg final : public Krylov {
+ public:
+  using Krylov::Krylov;
+  SolverPerformance solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                          double factor) const override {
+    SolverPerformance perf;
+    const int n = static_cast<int>(b.size());
+    const Blocks bl(n, omp_get_max_threads());
+    work_.resize(3 * static_cast<std::size_t>(n));
+    double *r = work_.data(), *w = r + n, *p = w + n;
+    if (!start(A, b, x, factor, perf, r, w, bl)) return perf;
+    precond_->setup(A, bl);
+    double* xv = x.data();
+    double wr_old = 0;
+    for (int it = 0; it < c_.max_iterations; ++it) {
+      precond_->apply(A, r, w, bl);
+      const double wr = linalg::dot(w, r, n);
+      if (it == 0) {
+        for_blocks(bl, [&](int lo, int hi) { std::copy(w + lo, w + hi, p + lo); });
+      } else {
+        const double beta = wr / (wr_old + vsmall);
+        for_blocks(bl, [&](int lo, int hi) {
+          for (int i = lo; i < hi; ++i) p[i] = w[i] + beta * p[i];
+        });
+      }
+      wr_old = wr;
+      const double wp = reduce(bl, [&](int lo, int hi) {
+        spmv_rows(A, p, w, lo, hi);
+        double s = 0;
+        for (int i = lo; i < hi; ++i) s += w[i] * p[i];
+        return s;
+      });
+      if (std::abs(wp) < vsmall) break;
+      const double alpha = wr / wp;
+      const double res = reduce(bl,
+                                [&](int lo, int hi) {
+                                  double s = 0;
+                                  for (int i = lo; i < hi; ++i) {
+                                    xv[i] += alpha * p[i];
+                                    r[i] -= alpha * w[i];
+                                    s += std::abs(r[i]);
+                                  }
+                                  return s;
+                                }) /
+                         factor;
+      perf.iterations = it + 1;
+      perf.final_residual = res;
+      if (done(res)) break;
+    }
+    perf.converged = done(perf.final_residual);
+    return perf;
+  }
+};
+
+class Bicgstab final : public Krylov {
+ public:
+  using Krylov::Krylov;
+  SolverPerformance solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                          double factor) const override {
+    SolverPerformance perf;
+    const int n = static_cast<int>(b.size());
+    const Blocks bl(n, omp_get_max_threads());
+    work_.resize(8 * static_cast<std::size_t>(n));
+    double *r = work_.data(), *y = r + n, *r0 = y + n, *p = r0 + n, *Ay = p + n, *s = Ay + n, *z = s + n,
+           *t = z + n;
+    if (!start(A, b, x, factor, perf, r, y, bl)) return perf;
+    precond_->setup(A, bl);
+    double* xv = x.data();
+    for_blocks(bl, [&](int lo, int hi) { std::copy(r + lo, r + hi, r0 + lo); });
+    double r0r_old = 0, alpha = 0, omega = 0;
+    for (int it = 0; it < c_.max_iterations; ++it) {
+      const double r0r = linalg::dot(r0, r, n);
+      if (std::abs(r0r) < vsmall) break;  // breakdown
+      if (it == 0) {
+        for_blocks(bl, [&](int lo, int hi) { std::copy(r + lo, r + hi, p + lo); });
+      } else {
+        if (std::abs(omega) < vsmall) break;
+        const double beta = (r0r / r0r_old) * (alpha / omega);
+        for_blocks(bl, [&](int lo, int hi) {
+          for (int i = lo; i < hi; ++i) p[i] = r[i] + beta * (p[i] - omega * Ay[i]);
+        });
+      }
+      r0r_old = r0r;
+      precond_->apply(A, p, y, bl);
+      const double r0Ay = reduce(bl, [&](int lo, int hi) {
+        spmv_rows(A, y, Ay, lo, hi);
+        double sum = 0;
+        for (int i = lo; i < hi; ++i) sum += r0[i] * Ay[i];
+        return sum;
+      });
+      alpha = r0r / (r0Ay + (r0Ay >= 0 ? vsmall : -vsmall));
+      const double res_s = reduce(bl,
+                                  [&](int lo, int hi) {
+                                    double sum = 0;
+                                    for (int i = lo; i < hi; ++i) {
+                                      s[i] = r[i] - alpha * Ay[i];
+                                      sum += std::abs(s[i]);
+                                    }
+                                    return sum;
+                                  }) /
+                           factor;
+      perf.iterations = it + 1;
+      if (done(res_s)) {
+        for_blocks(bl, [&](int lo, int hi) {
+          for (int i = lo; i < hi; ++i) xv[i] += alpha * y[i];
+        });
+        perf.final_residual = res_s;
+        break;
+      }
+      precond_->apply(A, s, z, bl);
+      double tt_ts[2];
+      {
+        double part[max_blocks][2];
+#pragma omp parallel for schedule(static, 1) if (bl.B > 1)
+        for (int b2 = 0; b2 < bl.B; ++b2) {
+          const int lo = bl.lo(b2), hi = bl.lo(b2 + 1);
+          spmv_rows(A, z, t, lo, hi);
+          double a = 0, c = 0;
+          for (int i = lo; i < hi; ++i) a += t[i] * t[i], c += t[i] * s[i];
+          part[b2][0] = a, part[b2][1] = c;
+        }
+        tt_ts[0] = tt_ts[1] = 0;
+        for (int b2 = 0; b2 < bl.B; ++b2) tt_ts[0] += part[b2][0], tt_ts[1] += part[b2][1];
+      }
+      omega = tt_ts[1] / (tt_ts[0] + vsmall);
+      const double res = reduce(bl,
+                                [&](int lo, int hi) {
+                                  double sum = 0;
+                                  for (int i = lo; i < hi; ++i) {
+                                    xv[i] += alpha * y[i] + omega * z[i];
+                                    r[i] = s[i] - omega * t[i];
+                                    sum += std::abs(r[i]);
+                                  }
+                                  return sum;
+                                }) /
+                         factor;
+      perf.final_residual = res;
+      if (done(res)) break;
+    }
+    perf.converged = done(perf.final_residual);
+    return perf;
+  }
+};
+
+}  // namespace
+
+namespace linalg {
+void multiply(const SparseMatrix& A, const double* x, double* y) {
+  const Blocks bl(static_cast<int>(A.rows()), omp_get_max_threads());
+  for_blocks(bl, [&](int lo, int hi) { spmv_rows(A, x, y, lo, hi); });
+}
+double dot(const double* a, const double* b, int n) {
+  return reduce(Blocks(n, omp_get_max_threads()), [&](int lo, int hi) {
+    double s = 0;
+    for (int i = lo; i < hi; ++i) s += a[i] * b[i];
+    return s;
+  });
+}
+double sum_abs(const double* a, int n) {
+  return reduce(Blocks(n, omp_get_max_threads()), [&](int lo, int hi) {
+    double s = 0;
+    for (int i = lo; i < hi; ++i) s += std::abs(a[i]);
+    return s;
+  });
+}
+}  // namespace linalg
+
 double norm_factor(const SparseMatrix& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x) {
-  const Eigen::VectorXd Ax = A * x;
-  const double xbar = x.size() ? x.mean() : 0.0;
-  const Eigen::VectorXd rowsum = A * Eigen::VectorXd::Constant(x.size(), 1.0);
-  const Eigen::VectorXd Axbar = rowsum * xbar;
-  return (Ax - Axbar).lpNorm<1>() + (b - Axbar).lpNorm<1>() + 1e-20;
+  const int n = static_cast<int>(x.size());
+  std::vector<double> Ax(n);
+  linalg::multiply(A, x.data(), Ax.data());
+  return norm_factor_impl(A, b.data(), x.data(), Ax.data(), Blocks(n, omp_get_max_threads()));
 }
 
 double normalised_residual(const SparseMatrix& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x,
                            double factor) {
   if (!(factor > 0)) factor = norm_factor(A, b, x);
-  return (b - A * x).lpNorm<1>() / factor;
+  const int n = static_cast<int>(x.size());
+  std::vector<double> Ax(n);
+  linalg::multiply(A, x.data(), Ax.data());
+  for (int i = 0; i < n; ++i) Ax[i] = b[i] - Ax[i];
+  return linalg::sum_abs(Ax.data(), n) / factor;
 }
-
-namespace {
-template <class Solver>
-SolverPerformance run(Solver& s, const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
-                      const SolverControls& c, double factor) {
-  SolverPerformance perf;
-  if (!(factor > 0)) factor = norm_factor(A, b, x);
-  perf.initial_residual = normalised_residual(A, b, x, factor);
-  const double target = std::max(c.tolerance, c.rel_tol * perf.initial_residual);
-  if (perf.initial_residual <= target) {
-    perf.final_residual = perf.initial_residual;
-    perf.converged = true;
-    return perf;
-  }
-  // Eigen stops on |b - A x|_2 / |b|_2: scale the wanted reduction onto that measure.
-  const double bnorm = b.norm();
-  const double r0 = (b - A * x).norm();
-  if (bnorm <= 0) {
-    x.setZero();
-    perf.converged = true;
-    return perf;
-  }
-  s.setTolerance(std::max(1e-15, target / perf.initial_residual * r0 / bnorm));
-  s.setMaxIterations(c.max_iterations);
-  s.compute(A);
-  Eigen::VectorXd x0 = x;
-  x = s.solveWithGuess(b, x0);
-  perf.iterations = static_cast<int>(s.iterations());
-  perf.final_residual = normalised_residual(A, b, x, factor);
-  perf.converged = perf.final_residual <= 1.01 * target || s.info() == Eigen::Success;
-  return perf;
-}
-
-template <class Precond>
-class Pcg final : public LinearSolver {
- public:
-  explicit Pcg(SolverControls c) : c_(std::move(c)) {}
-  SolverPerformance solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
-                          double factor) const override {
-    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Precond> s;
-    return run(s, A, b, x, c_, factor);
-  }
-
- private:
-  SolverControls c_;
-};
-
-template <class Precond>
-class Bicgstab final : public LinearSolver {
- public:
-  explicit Bicgstab(SolverControls c) : c_(std::move(c)) {}
-  SolverPerformance solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
-                          double factor) const override {
-    Eigen::BiCGSTAB<SparseMatrix, Precond> s;
-    return run(s, A, b, x, c_, factor);
-  }
-
- private:
-  SolverControls c_;
-};
-}  // namespace
 
 std::unique_ptr<LinearSolver> make_linear_solver(const SolverControls& c) {
+  const std::string& p = c.preconditioner;
   if (c.method == "pcg") {
-    if (c.preconditioner == "ic")
-      return std::make_unique<Pcg<Eigen::IncompleteCholesky<double, Eigen::Lower | Eigen::Upper>>>(c);
-    if (c.preconditioner == "jacobi" || c.preconditioner == "diagonal")
-      return std::make_unique<Pcg<Eigen::DiagonalPreconditioner<double>>>(c);
+    if (p == "dic" || p == "ic" || p == "diagonal" || p == "jacobi" || p == "gamg" || p == "amg")
+      return std::make_unique<Pcg>(c);
   } else if (c.method == "pbicgstab") {
-    if (c.preconditioner == "ilut") return std::make_unique<Bicgstab<Eigen::IncompleteLUT<double, int>>>(c);
-    if (c.preconditioner == "diagonal" || c.preconditioner == "jacobi")
-      return std::make_unique<Bicgstab<Eigen::DiagonalPreconditioner<double>>>(c);
+    if (p == "dilu" || p == "ilut" || p == "ilu" || p == "diagonal" || p == "jacobi")
+      return std::make_unique<Bicgstab>(c);
   }
-  throw std::invalid_argument("linear solver '" + c.method + "' with preconditioner '" + c.preconditioner +
-                              "': valid are pcg + ic|jacobi, pbicgstab + ilut|diagonal");
+  throw std::invalid_argument("linear solver '" + c.method + "' with preconditioner '" + p +
+                              "': valid are pcg + dic|gamg|diagonal, pbicgstab + dilu|diagonal");
 }
 
 }  // namespace erosim::cfd

@@ -3,9 +3,23 @@
 // added as another implementation. Convergence is judged with OpenFOAM's normalised residual
 //   r = sum|b - A x| / (sum|A x - A xbar| + sum|b - A xbar|),  xbar = mean(x)
 // (OpenFOAM lduMatrix::normFactor), so tolerances mean the same as in fvSolution.
+//
+// The Krylov methods are OpenFOAM's PCG and PBiCGStab (van der Vorst 1992) written on the CSR
+// matrix; preconditioners:
+//   dic / dilu  OpenFOAM's diagonal incomplete Cholesky / LU: M = (D + L) D^-1 (D + U) with only
+//               the diagonal D modified, D_i = a_ii - sum_{j<i} a_ij a_ji / D_j (no fill). With
+//               several OpenMP threads it is applied block-wise (block Jacobi: the rows are cut
+//               into one contiguous block per thread and couplings between blocks are dropped),
+//               which keeps the result deterministic for a given thread count and identical to
+//               the sequential DIC on one thread.
+//   diagonal    Jacobi.
+// SpMV, dot products and norms are threaded with fixed-order reductions (per-thread partial sums
+// over static blocks, added in thread order), so a run is bitwise reproducible for a given thread
+// count. "ic" and "ilut" (the former Eigen names) are aliases of dic and dilu.
 #include <Eigen/Core>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "erosim/cfd/fv_mesh.hpp"
 
@@ -14,7 +28,7 @@ namespace erosim::cfd {
 struct SolverControls {
   /// "pcg" (symmetric: pressure) or "pbicgstab" (any matrix: momentum, turbulence).
   std::string method = "pbicgstab";
-  /// pcg: "ic" (incomplete Cholesky) or "jacobi"; pbicgstab: "ilut" or "diagonal".
+  /// "dic" (pcg) / "dilu" (pbicgstab), or "diagonal"; aliases "ic", "ilut", "jacobi".
   std::string preconditioner = "diagonal";
   double tolerance = 1e-10;  ///< absolute, on the normalised residual
   double rel_tol = 0.01;     ///< stop when the residual fell by this factor
@@ -44,7 +58,16 @@ class LinearSolver {
                                   double factor = 0) const = 0;
 };
 
-/// "pcg" + "ic"/"jacobi" or "pbicgstab" + "ilut"/"diagonal"; others are std::invalid_argument.
+/// "pcg" + "dic"|"diagonal" or "pbicgstab" + "dilu"|"diagonal" (aliases above); others are
+/// std::invalid_argument.
 std::unique_ptr<LinearSolver> make_linear_solver(const SolverControls& controls);
+
+namespace linalg {
+/// y = A x, threaded by rows.
+void multiply(const SparseMatrix& A, const double* x, double* y);
+/// Deterministic (fixed-order) threaded sums.
+double dot(const double* a, const double* b, int n);
+double sum_abs(const double* a, int n);
+}  // namespace linalg
 
 }  // namespace erosim::cfd

@@ -16,77 +16,89 @@ Vec3 solve3(const std::array<double, 6>& M, const Vec3& r) {
   return Vec3{A * r.x + B * r.y + C * r.z, B * r.x + D * r.y + E * r.z, C * r.x + E * r.y + F * r.z} / det;
 }
 
-std::vector<Vec3> grad_impl(const FvMesh& fv, const std::vector<double>& cells,
-                            const std::vector<double>& bvals, Gradient scheme, bool limited) {
+// Gradient of every component of T (double: 1, Vec3: 3) in one sweep over each cell's faces (a
+// per-cell gather: threads write only their own cells, so the result does not depend on them).
+template <class T>
+std::array<std::vector<Vec3>, 3> grad_impl(const FvMesh& fv, const std::vector<T>& cells,
+                                           const std::vector<T>& bvals, Gradient scheme, bool limited) {
+  constexpr int nk = Traits<T>::n;
   const Mesh& m = fv.mesh();
   const label nc = fv.n_cells(), ni = fv.n_internal();
-  std::vector<Vec3> g(nc);
+  std::array<std::vector<Vec3>, 3> g;
+  for (int k = 0; k < nk; ++k) g[k].resize(nc);
   const auto& own = m.owner();
   const auto& nei = m.neighbour();
+  const auto& Sf = m.face_areas();
+  const auto& w = m.weights();
+  const auto& C = m.cell_centres();
+  const auto& Cf = m.face_centres();
   auto other = [&](label f, label c) { return own[f] == c ? nei[f] : own[f]; };
+  auto face_other = [&](label f, label c) -> const T& {
+    return f < ni ? cells[other(f, c)] : (fv.type(f) == PatchType::empty ? cells[c] : bvals[f - ni]);
+  };
   const auto& dirs = fv.directions();
+  const bool axi = m.axisymmetric();
 #pragma omp parallel for schedule(static) if (nc > 4096)
   for (label c = 0; c < nc; ++c) {
+    std::array<Vec3, 3> gc{};
     if (scheme == Gradient::gauss) {
-      Vec3 s;
       for (label f : m.cell_faces(c)) {
-        const double sign = own[f] == c ? 1.0 : -1.0;
-        double v;
-        if (f < ni) {
-          const double w = m.weights()[f];
-          v = w * cells[own[f]] + (1 - w) * cells[nei[f]];
-        } else {
+        T v;
+        if (f < ni)
+          v = w[f] * cells[own[f]] + (1 - w[f]) * cells[nei[f]];
+        else
           v = fv.type(f) == PatchType::empty ? cells[c] : bvals[f - ni];
-        }
-        s += sign * v * m.face_areas()[f];
+        const Vec3 S = own[f] == c ? Sf[f] : -1.0 * Sf[f];
+        for (int k = 0; k < nk; ++k) gc[k] += Traits<T>::get(v, k) * S;
       }
-      g[c] = s / m.cell_volumes()[c];
+      const double rV = 1.0 / m.cell_volumes()[c];
+      for (int k = 0; k < nk; ++k) gc[k] *= rV;
     } else {
       std::array<double, 6> M{};
-      Vec3 r;
+      std::array<Vec3, 3> r{};
       for (label f : m.cell_faces(c)) {
-        Vec3 d;
-        double dv;
-        if (f < ni) {
-          const label n = other(f, c);
-          d = m.cell_centres()[n] - m.cell_centres()[c];
-          dv = cells[n] - cells[c];
-        } else {
-          d = m.face_centres()[f] - m.cell_centres()[c];
-          dv = (fv.type(f) == PatchType::empty ? cells[c] : bvals[f - ni]) - cells[c];
-        }
-        const double w = 1.0 / norm2(d);
-        M[0] += w * d.x * d.x, M[1] += w * d.x * d.y, M[2] += w * d.x * d.z;
-        M[3] += w * d.y * d.y, M[4] += w * d.y * d.z, M[5] += w * d.z * d.z;
-        r += w * dv * d;
+        const Vec3 d = f < ni ? C[other(f, c)] - C[c] : Cf[f] - C[c];
+        const T dv = face_other(f, c) - cells[c];
+        const double wt = 1.0 / norm2(d);
+        M[0] += wt * d.x * d.x, M[1] += wt * d.x * d.y, M[2] += wt * d.x * d.z;
+        M[3] += wt * d.y * d.y, M[4] += wt * d.y * d.z, M[5] += wt * d.z * d.z;
+        for (int k = 0; k < nk; ++k) r[k] += (wt * Traits<T>::get(dv, k)) * d;
       }
       // Directions without variation (2D): make the system regular (OpenFOAM leastSquaresVectors).
       if (!dirs[0]) M[0] += 1;
       if (!dirs[1]) M[3] += 1;
       if (!dirs[2]) M[5] += 1;
-      g[c] = solve3(M, r);
+      for (int k = 0; k < nk; ++k) gc[k] = solve3(M, r[k]);
     }
-    for (int k = 0; k < 3; ++k)
-      if (!dirs[k] && !m.axisymmetric()) g[c][k] = 0;
+    for (int k = 0; k < nk; ++k) {
+      for (int d = 0; d < 3; ++d)
+        if (!dirs[d] && !axi) gc[k][d] = 0;
+      g[k][c] = gc[k];
+    }
   }
   if (limited) {
 #pragma omp parallel for schedule(static) if (nc > 4096)
     for (label c = 0; c < nc; ++c) {
-      double lo = cells[c], hi = cells[c];
+      T lo = cells[c], hi = cells[c];
       for (label f : m.cell_faces(c)) {
-        const double v =
-            f < ni ? cells[other(f, c)] : (fv.type(f) == PatchType::empty ? cells[c] : bvals[f - ni]);
-        lo = std::min(lo, v), hi = std::max(hi, v);
+        const T& v = face_other(f, c);
+        for (int k = 0; k < nk; ++k) {
+          Traits<T>::set(lo, k, std::min(Traits<T>::get(lo, k), Traits<T>::get(v, k)));
+          Traits<T>::set(hi, k, std::max(Traits<T>::get(hi, k), Traits<T>::get(v, k)));
+        }
       }
-      double lim = 1.0;
+      std::array<double, 3> lim{1.0, 1.0, 1.0};
       for (label f : m.cell_faces(c)) {
-        const double dv = dot(g[c], m.face_centres()[f] - m.cell_centres()[c]);
-        if (dv > 0)
-          lim = std::min(lim, (hi - cells[c]) / dv);
-        else if (dv < 0)
-          lim = std::min(lim, (lo - cells[c]) / dv);
+        const Vec3 d = Cf[f] - C[c];
+        for (int k = 0; k < nk; ++k) {
+          const double dv = dot(g[k][c], d), x = Traits<T>::get(cells[c], k);
+          if (dv > 0)
+            lim[k] = std::min(lim[k], (Traits<T>::get(hi, k) - x) / dv);
+          else if (dv < 0)
+            lim[k] = std::min(lim[k], (Traits<T>::get(lo, k) - x) / dv);
+        }
       }
-      g[c] *= std::max(0.0, lim);
+      for (int k = 0; k < nk; ++k) g[k][c] *= std::max(0.0, lim[k]);
     }
   }
   return g;
@@ -96,18 +108,11 @@ std::vector<Vec3> grad_impl(const FvMesh& fv, const std::vector<double>& cells,
 namespace fvc {
 
 std::vector<Vec3> grad(const ScalarField& psi, Gradient scheme, bool limited) {
-  return grad_impl(psi.fv(), psi.cells, psi.boundary, scheme, limited);
+  return std::move(grad_impl(psi.fv(), psi.cells, psi.boundary, scheme, limited)[0]);
 }
 
 std::array<std::vector<Vec3>, 3> grad(const VectorField& u, Gradient scheme, bool limited) {
-  std::array<std::vector<Vec3>, 3> g;
-  std::vector<double> c(u.cells.size()), b(u.boundary.size());
-  for (int k = 0; k < 3; ++k) {
-    for (std::size_t i = 0; i < c.size(); ++i) c[i] = u.cells[i][k];
-    for (std::size_t i = 0; i < b.size(); ++i) b[i] = u.boundary[i][k];
-    g[k] = grad_impl(u.fv(), c, b, scheme, limited);
-  }
-  return g;
+  return grad_impl(u.fv(), u.cells, u.boundary, scheme, limited);
 }
 
 std::vector<double> interpolate(const std::vector<double>& cells, const FvMesh& fv) {

@@ -77,8 +77,12 @@ ResidualRecord IncompressibleFlow::iterate(const SimpleControls& c, int iteratio
   const FvMesh& fv = *fv_;
   const Mesh& m = fv.mesh();
   const label nc = fv.n_cells(), ni = fv.n_internal(), nf = fv.n_faces();
-  const std::string uk = c.u_solver.method + c.u_solver.preconditioner,
-                    pk = c.p_solver.method + c.p_solver.preconditioner;
+  // A solver is rebuilt when any of its controls changed (tolerances included).
+  auto key = [](const SolverControls& s) {
+    return fmt::format("{}/{}/{}/{}/{}", s.method, s.preconditioner, s.tolerance, s.rel_tol,
+                       s.max_iterations);
+  };
+  const std::string uk = key(c.u_solver), pk = key(c.p_solver);
   if (!u_solver_ || uk != u_key_) u_solver_ = make_linear_solver(c.u_solver), u_key_ = uk;
   if (!p_solver_ || pk != p_key_) p_solver_ = make_linear_solver(c.p_solver), p_key_ = pk;
   ResidualRecord rec;
@@ -88,6 +92,7 @@ ResidualRecord IncompressibleFlow::iterate(const SimpleControls& c, int iteratio
   const std::vector<double> nu_eff = nu_eff_faces();
   FvMatrix<Vec3> UEqn = fvm::div(phi, U, c.convection, c.gradient) - fvm::laplacian(nu_eff, U);
   if (c.bounded) UEqn -= fvm::Sp(fvc::div(fv, phi), U);
+  if (c.transposed_stress && has_turbulence()) UEqn == transposed_stress(nu_eff);
   UEqn.relax(c.alpha_u);
   const std::vector<Vec3> gradp = fvc::grad(p, c.gradient);
   {
@@ -97,6 +102,7 @@ ResidualRecord IncompressibleFlow::iterate(const SimpleControls& c, int iteratio
     eq == mgp;
     const auto perf = eq.solve(*u_solver_);
     rec.ux = perf[0].initial_residual, rec.uy = perf[1].initial_residual, rec.uz = perf[2].initial_residual;
+    rec.u_iterations = perf[0].iterations + perf[1].iterations + perf[2].iterations;
   }
   check_finite("U", iteration);
 
@@ -148,31 +154,10 @@ ResidualRecord IncompressibleFlow::iterate(const SimpleControls& c, int iteratio
     if (!p_fixed_somewhere_) pEqn.set_reference(0, 0.0);
     const auto perf = pEqn.solve(*p_solver_);
     if (corr == 0) rec.p = perf[0].initial_residual;
+    rec.p_iterations += perf[0].iterations;
     check_finite("p", iteration);
   }
-  // phi = phiHbyA - pEqn.flux()
-  phi = phiHbyA;
-  for (label f = 0; f < ni; ++f) {
-    const label P = m.owner()[f], N = m.neighbour()[f];
-    phi[f] -= pEqn.upper[f] * (p.cells[N] - p.cells[P]);
-  }
-  for (label f = ni; f < nf; ++f)
-    if (p.bc_of_face(f) == BcType::fixed_value)
-      phi[f] -=
-          rAUf[f] * m.face_mag_areas()[f] * m.delta_coeffs()[f] * (p.face_value(f) - p.cells[m.owner()[f]]);
-  // Non-orthogonal part of the flux correction (its deferred source, split per face).
-  if (c.non_orthogonal_correctors >= 0) {
-    bool non_orth = false;
-    for (label f = 0; f < ni && !non_orth; ++f) non_orth = norm2(fv.correction(f)) > 1e-20;
-    if (non_orth) {
-      const std::vector<Vec3> g = fvc::grad(p);
-      for (label f = 0; f < ni; ++f) {
-        const double w = m.weights()[f];
-        phi[f] -= rAUf[f] * m.face_mag_areas()[f] *
-                  dot(fv.correction(f), w * g[m.owner()[f]] + (1 - w) * g[m.neighbour()[f]]);
-      }
-    }
-  }
+  correct_flux(pEqn, phiHbyA, rAUf);
   // Explicit pressure relaxation, then the velocity correction with the relaxed pressure.
   if (!c.consistent || c.alpha_p < 1.0)
     for (label i = 0; i < nc; ++i) p.cells[i] = p_prev[i] + c.alpha_p * (p.cells[i] - p_prev[i]);
@@ -194,6 +179,33 @@ ResidualRecord IncompressibleFlow::iterate(const SimpleControls& c, int iteratio
     for (label f = 0; f < ni; ++f) scale += std::abs(phi[f]);
   rec.continuity = err / std::max(scale, 1e-300);
   return rec;
+}
+
+void IncompressibleFlow::correct_flux(const FvMatrix<double>& pEqn, const std::vector<double>& phiHbyA,
+                                      const std::vector<double>& gamma_f) {
+  const FvMesh& fv = *fv_;
+  const Mesh& m = fv.mesh();
+  const label ni = fv.n_internal(), nf = fv.n_faces();
+  phi = phiHbyA;
+  for (label f = 0; f < ni; ++f) {
+    const label P = m.owner()[f], N = m.neighbour()[f];
+    phi[f] -= pEqn.upper[f] * (p.cells[N] - p.cells[P]);
+  }
+  for (label f = ni; f < nf; ++f)
+    if (p.bc_of_face(f) == BcType::fixed_value)
+      phi[f] -= gamma_f[f] * m.face_mag_areas()[f] * m.delta_coeffs()[f] *
+                (p.face_value(f) - p.cells[m.owner()[f]]);
+  // Non-orthogonal part of the flux correction (its deferred source, split per face).
+  bool non_orth = false;
+  for (label f = 0; f < ni && !non_orth; ++f) non_orth = norm2(fv.correction(f)) > 1e-20;
+  if (non_orth) {
+    const std::vector<Vec3> g = fvc::grad(p);
+    for (label f = 0; f < ni; ++f) {
+      const double w = m.weights()[f];
+      phi[f] -= gamma_f[f] * m.face_mag_areas()[f] *
+                dot(fv.correction(f), w * g[m.owner()[f]] + (1 - w) * g[m.neighbour()[f]]);
+    }
+  }
 }
 
 SimpleResult IncompressibleFlow::solve_steady(const SimpleControls& c,
@@ -218,6 +230,46 @@ SimpleResult IncompressibleFlow::solve_steady(const SimpleControls& c,
     }
   }
   return r;
+}
+
+std::vector<Vec3> IncompressibleFlow::transposed_stress(const std::vector<double>& nu_f,
+                                                        const std::vector<double>* alpha_f) const {
+  const FvMesh& fv = *fv_;
+  const Mesh& m = fv.mesh();
+  const label nc = fv.n_cells(), ni = fv.n_internal(), nf = fv.n_faces();
+  const auto g = fvc::grad(U);  // g[i][cell] = grad U_i, g[i][cell][j] = dU_i/dx_j
+  // S . dev2(T(grad U)): component j = sum_i S_i dU_i/dx_j - 2/3 div(U) S_j.
+  auto term = [](const std::array<Vec3, 3>& G, const Vec3& S) {
+    const double tr = G[0].x + G[1].y + G[2].z;
+    Vec3 F;
+    for (int j = 0; j < 3; ++j)
+      F[j] = S.x * G[0][j] + S.y * G[1][j] + S.z * G[2][j] - (2.0 / 3.0) * tr * S[j];
+    return F;
+  };
+  std::vector<Vec3> src(nc);
+  const auto& own = m.owner();
+  const auto& nei = m.neighbour();
+  for (label f = 0; f < ni; ++f) {
+    const label P = own[f], N = nei[f];
+    const double w = m.weights()[f];
+    std::array<Vec3, 3> G;
+    for (int i = 0; i < 3; ++i) G[i] = w * g[i][P] + (1 - w) * g[i][N];
+    const Vec3 F = (nu_f[f] * (alpha_f ? (*alpha_f)[f] : 1.0)) * term(G, m.face_areas()[f]);
+    src[P] += F, src[N] -= F;
+  }
+  for (label f = ni; f < nf; ++f) {
+    if (fv.type(f) == PatchType::empty) continue;
+    const label P = own[f];
+    // Boundary value of grad U as OpenFOAM's fvc::grad: the cell's, with the normal derivative
+    // replaced by the boundary's snGrad (U_b - U_P) delta.
+    const Vec3 n = fv.normal(f);
+    const Vec3 sn = (U.face_value(f) - U.cells[P]) * m.delta_coeffs()[f];
+    std::array<Vec3, 3> G;
+    for (int i = 0; i < 3; ++i) G[i] = g[i][P] + (sn[i] - dot(n, g[i][P])) * n;
+    src[P] += (nu_f[f] * (alpha_f ? (*alpha_f)[f] : 1.0)) * term(G, m.face_areas()[f]);
+  }
+  for (label c = 0; c < nc; ++c) src[c] /= m.cell_volumes()[c];
+  return src;
 }
 
 Vec3 IncompressibleFlow::wall_shear_stress(label f, double rho) const {

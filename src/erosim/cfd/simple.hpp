@@ -8,8 +8,14 @@
 //   pressure   div((1/A)_f grad p) = div(phiHbyA)
 //   correct    phi = phiHbyA - (1/A)_f |S| snGrad p,  p relaxed by alpha_p,  U = HbyA - grad p / A
 // SIMPLEC replaces 1/A by 1/(A - H1) in the pressure equation (OpenFOAM `consistent yes`).
-// The laminar viscosity is constant; `nu_t` (per cell) is the hook for a turbulence model.
+// The laminar viscosity is constant; `nu_t` (per cell) is the hook for a turbulence model. With a
+// turbulence model the momentum equation carries the explicit transposed part of the stress,
+//   - div(nu_eff dev2(T(grad U)))   (OpenFOAM divDevSigma / divDevReff),
+// which vanishes for constant nu_eff in incompressible flow but not where nu_t varies.
+// Transient flow (PIMPLE, with the fluid-fraction and momentum-source hooks of CFD-DEM) is
+// IncompressibleFlow::step / solve_transient, declared here and documented in pimple.hpp.
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,15 +33,24 @@ struct SimpleControls {
   Gradient gradient = Gradient::gauss;
   bool bounded = true;  ///< subtract Sp(div phi) from the momentum matrix (steady)
   int non_orthogonal_correctors = 0;
+  /// Explicit -div(nu_eff dev2(T(grad U))) in the momentum equation when a turbulence model is
+  /// set (laminar flow with constant nu: the term is zero and skipped).
+  bool transposed_stress = true;
   SolverControls u_solver{"pbicgstab", "diagonal", 1e-12, 0.1, 200};
-  SolverControls p_solver{"pcg", "ic", 1e-12, 0.05, 500};
+  SolverControls p_solver{"pcg", "gamg", 1e-12, 0.05, 500};
 };
+
+struct PimpleControls;
+struct PimpleStepResult;
+struct TransientResult;
 
 struct ResidualRecord {
   int iteration = 0;
   double ux = 0, uy = 0, uz = 0, p = 0;
   double continuity = 0;  ///< sum |div phi| V / sum |phi| over the boundary
   double turbulence = 0;  ///< largest initial residual of the turbulence equations
+  int u_iterations = 0;   ///< linear-solver iterations of the momentum components (sum)
+  int p_iterations = 0;   ///< linear-solver iterations of the pressure equation(s) (sum)
 };
 
 struct SimpleResult {
@@ -76,6 +91,35 @@ class IncompressibleFlow {
   /// The turbulence model's correct() (returns its largest initial residual), run after every
   /// SIMPLE iteration by solve_steady; empty for laminar flow.
   void set_turbulence(std::function<double()> correct) { turbulence_correct_ = std::move(correct); }
+  bool has_turbulence() const { return static_cast<bool>(turbulence_correct_); }
+
+  /// Explicit div(nu_eff dev2(T(grad U))) per unit volume (OpenFOAM's divDevSigma transposed part,
+  /// dev2(A) = A - 2/3 tr(A) I), the face values of grad U interpolated linearly; `alpha_faces`
+  /// (optional, per face) multiplies nu_eff (volume-averaged equations).
+  std::vector<Vec3> transposed_stress(const std::vector<double>& nu_eff_f,
+                                      const std::vector<double>* alpha_faces = nullptr) const;
+
+  // ---- transient: PIMPLE (pimple.hpp) ----
+  /// Advance one time step (dt from the controls, or from the Courant limit); time advances.
+  PimpleStepResult step(const PimpleControls& c);
+  /// Time steps until `end_time`; `monitor` sees each step.
+  TransientResult solve_transient(const PimpleControls& c, double end_time,
+                                  const std::function<void(const PimpleStepResult&)>& monitor = {});
+  /// Largest cell Courant number 0.5 dt sum_f |phi_f| / (alpha V) (OpenFOAM CourantNo).
+  double courant_number(double dt) const;
+
+  double time = 0.0;  ///< simulated time (s), advanced by step()
+  /// CFD-DEM hooks (transient solver only; default: none). The momentum equation per unit volume
+  /// of the mixture (kinematic: forces / rho) is
+  ///   ddt(alpha U) + div(phi U) - div(alpha nu_eff grad U) = -alpha grad p + momentum_su - momentum_sp U
+  /// with momentum_sp (1/s, >= 0: the implicit part of the drag K/rho) and momentum_su (m/s^2,
+  /// the explicit part K U_p/rho plus other particle forces), both per cell; empty = zero.
+  std::vector<double> momentum_sp;
+  std::vector<Vec3> momentum_su;
+  /// Fluid volume fraction per cell (null = 1). U is then the interstitial (intrinsic-average)
+  /// velocity and phi the superficial volumetric flux alpha_f U_f . S, with continuity
+  /// ddt(alpha) + div(phi) = 0. The caller updates alpha->cells before each step.
+  const ScalarField* alpha = nullptr;
 
   VectorField U;
   ScalarField p;
@@ -87,7 +131,22 @@ class IncompressibleFlow {
 
  private:
   void update_boundary_flux();
+  /// phi = phiHbyA - the pressure equation's face flux (internal faces, fixed-pressure boundary
+  /// faces and the explicit non-orthogonal part), gamma_f the Laplacian's face coefficient.
+  void correct_flux(const FvMatrix<double>& pEqn, const std::vector<double>& phiHbyA,
+                    const std::vector<double>& gamma_f);
   void check_finite(const char* field, int iteration) const;
+
+  // Old time levels of the transient solver.
+  struct OldTime {
+    std::vector<Vec3> U, U0;        // n, n-1
+    std::vector<double> phi, phi0;  // n, n-1
+    std::vector<double> alpha, alpha0, alpha_last;
+    double dt = 0, dt0 = 0;
+    int steps = 0;
+  } old_;
+  std::unique_ptr<LinearSolver> p_final_solver_;
+  std::string p_final_key_;
 
   const FvMesh* fv_;
   double nu_;
