@@ -23,6 +23,7 @@ struct RunArgs {
   std::vector<std::string> overrides;
   int threads = 0;
   bool no_plots = false;
+  std::string resume;  ///< output directory of a stopped run (its checkpoint.bin)
 };
 
 void set_threads(int n) {
@@ -35,8 +36,30 @@ core::Config load_case(const RunArgs& a) {
   return config;
 }
 
-int cmd_run(const RunArgs& a) {
-  set_threads(a.threads);
+int cmd_run(const RunArgs& given) {
+  set_threads(given.threads);
+  RunArgs a = given;
+  if (!a.resume.empty()) {
+    // --resume OUTDIR: the case (given, or the run's own case.resolved.toml) continued from
+    // OUTDIR/checkpoint.bin through the case key [initial] checkpoint, into OUTDIR.
+    const fs::path cp = fs::absolute(fs::path(a.resume) / "checkpoint.bin");
+    if (!fs::is_regular_file(cp)) {
+      core::InputLocation loc;
+      loc.key = "--resume";
+      throw core::InputError(loc, "'" + a.resume + "' (no checkpoint.bin in it)",
+                             "the output directory of a run that wrote checkpoints");
+    }
+    if (a.case_file.empty()) a.case_file = (fs::path(a.resume) / "case.resolved.toml").string();
+    if (a.outdir.empty()) a.outdir = a.resume;
+    std::string quoted;
+    for (char c : cp.string()) quoted += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+    a.overrides.push_back("initial.checkpoint=\"" + quoted + "\"");
+  }
+  if (a.case_file.empty()) {
+    core::InputLocation loc;
+    loc.key = "case";
+    throw core::InputError(loc, "no case file", "erosim run CASE.toml (or --resume OUTDIR)");
+  }
   core::Config config = load_case(a);
   fs::path out =
       a.outdir.empty() ? fs::path(fs::path(a.case_file).stem().string() + "-output") : fs::path(a.outdir);
@@ -72,11 +95,14 @@ int main(int argc, char** argv) {
 
   RunArgs run_args;
   CLI::App* run = app.add_subcommand("run", "run a case file (any case type)");
-  run->add_option("case", run_args.case_file, "case file (TOML)")->required();
+  run->add_option("case", run_args.case_file,
+                  "case file (TOML); with --resume, default OUTDIR/case.resolved.toml");
   run->add_option("-o,--output", run_args.outdir, "output directory (default: <case>-output)");
   run->add_option("--set", run_args.overrides, "override a case key: --set jet.nozzle_velocity_m_per_s=3.2");
   run->add_option("--threads", run_args.threads, "OpenMP threads (default: all cores)");
   run->add_flag("--no-plots", run_args.no_plots, "skip PNG/SVG plots");
+  run->add_option("--resume", run_args.resume,
+                  "continue a stopped run from OUTDIR/checkpoint.bin (scour, dem, pack), into OUTDIR");
   run->callback([&] { cli::exit_code() = cmd_run(run_args); });
 
   RunArgs check_args;

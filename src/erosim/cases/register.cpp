@@ -5,10 +5,16 @@
 namespace erosim::cases {
 
 void register_dem_cases(CaseRegistry&);  // dem, pack (dem_cases.cpp)
+void register_scour_cases(CaseRegistry&);  // scour (scour_case.cpp)
+void register_flow_case(CaseRegistry&);  // flow (flow_case.cpp)
+void register_cfddem_case(CaseRegistry&);  // cfddem (cfddem_case.cpp)
 
 void register_builtin_case_types(CaseRegistry& r) {
   register_calculator_case_types(r);
   register_dem_cases(r);
+  register_scour_cases(r);
+  register_flow_case(r);
+  register_cfddem_case(r);
 }
 
 }  // namespace erosim::cases
