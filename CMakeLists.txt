@@ -61,6 +61,7 @@ erosim_module(cfddem DEPENDS erosim_cfd erosim_dem)
 erosim_module(cases DEPENDS erosim_geotech erosim_dem erosim_cfd erosim_scour erosim_cfddem)
 include(cmake/embed_demo.cmake)
 erosim_embed_demo_files(${PROJECT_BINARY_DIR}/generated/demo_data.cpp
+  scour/jet.toml
   interpret/efa_table31_smooth.toml interpret/efa_table31_readings.csv
   erosion_function/table.toml erosion_function/efa_clay.csv
   interpret/jet.toml interpret/jet_readings.csv

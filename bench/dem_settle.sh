@@ -18,6 +18,11 @@ echo "== erosim (N = $n)"
 "$exe" --n "$n" --init "init_N$n.data" --settle 12000 --steps 2000 --threads 1,2 | tee erosim.txt
 e1=$(grep "RESULT threads=1 " erosim.txt | sed 's/.*=//')
 e2=$(grep "RESULT threads=2 " erosim.txt | sed 's/.*=//')
+# the engine is thread-count independent: the final states must be bitwise equal
+if [ "$(grep -c "state hash" erosim.txt)" -gt 1 ] && [ "$(grep "state hash" erosim.txt | sort -u | wc -l)" -ne 1 ]; then
+  echo "ERROR: 1- and 2-thread runs differ (state hashes above)" >&2
+  exit 1
+fi
 
 if ! command -v liggghts > /dev/null; then
   echo "liggghts not installed: no peer ratio (apt-get install liggghts)"

@@ -81,7 +81,7 @@ void write_peer_inputs(const erosim::cfd::GeometryFlow& g, const std::filesystem
       << "\nmax_iterations = " << s.controls.max_iterations << "\ninlet_velocity_x = " << U.x
       << "\ninlet_velocity_y = " << U.y << "\ninlet_velocity_z = " << U.z << "\nk_inlet = " << k
       << "\nepsilon_inlet = " << eps << "\nomega_inlet = " << omega << "\nmodel = " << model
-      << "\nroughness_m = " << s.turbulence.roughness_height
+      << "\nroughness_m = " << s.soil_roughness
       << "\nconsistent = " << (s.controls.consistent ? "yes" : "no") << "\nalpha_u = " << s.controls.alpha_u
       << "\nalpha_p = " << s.controls.alpha_p << "\nalpha_turbulence = " << s.turbulence.alpha << "\n";
 }

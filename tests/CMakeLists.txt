@@ -31,7 +31,7 @@ function(erosim_module_tests module)
     target_link_libraries(${_exe} PRIVATE erosim_${module} ${ARGN} GTest::gtest GTest::gtest_main)
     target_compile_definitions(${_exe} PRIVATE
       EROSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EROSIM_BINARY="$<TARGET_FILE:erosim>")
-    if(module STREQUAL "cases")
+    if(module STREQUAL "cases" OR module STREQUAL "scour")
       add_dependencies(${_exe} erosim)  # end-to-end tests run the executable
     endif()
     gtest_discover_tests(${_exe} PROPERTIES LABELS ${kind} DISCOVERY_TIMEOUT 60)

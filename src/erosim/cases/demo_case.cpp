@@ -1,7 +1,9 @@
-// `erosim demo`: a short showcase of the calculators on bundled data (issue 2). The example case
-// files of cases/ are compiled in (demo_data.hpp); the demo writes them to OUTDIR/inputs/, runs each
-// into OUTDIR/<step>/ exactly as `erosim run` would, and gathers the headline results. It becomes the
-// JET scour simulation when the scour module lands.
+// `erosim demo`: the showcase (issue 4). First the laboratory JET scour by mesh morphing of the
+// dissertation's §3.3 (cases/scour/jet.toml: nozzle 3.2 m/s, RH 3 mm, the medium-erodibility erosion
+// function zdot = 1 mm/hr/Pa (tau - 5 Pa)+, 10 minutes), with its outputs and plots at the top of
+// OUTDIR; then the calculators on bundled data, each into OUTDIR/calculators/<step>/. The example
+// case files of cases/ are compiled in (demo_data.hpp); the demo writes them to OUTDIR/inputs/ and
+// runs them exactly as `erosim run` would.
 #include <fmt/format.h>
 
 #include <iostream>
@@ -17,7 +19,7 @@ namespace erosim::cases {
 std::string demo_case_toml() {
   return R"([case]
 type = "demo"
-name = "calculator showcase"
+name = "JET scour by mesh morphing and the calculators"
 )";
 }
 
@@ -86,13 +88,16 @@ class DemoCase final : public CaseType {
     for (const auto& f : demo_files()) core::write_file_atomic(inputs / f.path, f.content);
 
     core::Json results = core::Json::object();
+    results["demo"] = "JET scour by mesh morphing, then the calculators";
+    results["scour"] = run_scour(ctx, inputs);
     core::Json steps = core::Json::object();
     for (const auto& step : demo_steps()) {
       std::cout << "\n== " << step.what << "  (" << step.name << "/)\n";
       core::Config config = core::Config::from_file(inputs / step.case_file);
       RunContext sub = ctx;
       sub.out = nullptr;
-      core::Json summary = run_case(config, ctx.out->path(step.name), sub);
+      const auto dir = ctx.out->path("calculators") / step.name;
+      core::Json summary = run_case(config, dir, sub);
       core::Json brief = core::Json::object();
       for (const auto& [k, v] : summary.as_object())
         if (k != "inputs" && k != "files" && k != "erosim_version") brief[k] = v;
@@ -100,19 +105,38 @@ class DemoCase final : public CaseType {
         if (const core::Json* v = summary.find(key))
           std::cout << fmt::format("   {:<40} {}\n", key, brief_text(*v));
       steps[step.name] = brief;
-      ctx.out->record(ctx.out->path(step.name) / "summary.json");
+      ctx.out->record(dir / "summary.json");
     }
-    results["demo"] = "calculator showcase";
-    results["steps"] = steps;
+    results["calculators"] = steps;
     return results;
   }
+
+ private:
+  /// The JET scour, run into the demo's own output directory (its CSV, VTK and plots at the top).
+  static core::Json run_scour(RunContext& ctx, const std::filesystem::path& inputs) {
+    std::cout << "\n== JET scour by mesh morphing: nozzle 3.2 m/s, RH 3 mm, zdot = 1 mm/hr/Pa (tau - 5 Pa)+, "
+                 "10 min\n";
+    core::Config config = core::Config::from_file(inputs / scour_case_file);
+    std::unique_ptr<CaseType> scour = configure_case(config);
+    core::write_file_atomic(ctx.out->path("scour.resolved.toml"), config.resolved_toml());
+    ctx.out->record(ctx.out->path("scour.resolved.toml"));
+    core::Json r = scour->run(ctx);
+    for (const char* key : {"final_max_depth_mm", "peak_shear_stress_pa_first", "peak_shear_stress_pa_last",
+                            "steps", "remeshes", "wall_time_s"})
+      if (const core::Json* v = r.find(key)) std::cout << fmt::format("   {:<40} {}\n", key, brief_text(*v));
+    std::cout << "   (dissertation §3.3: peak shear 56.1 Pa at 1 min, 35.6 Pa at 10 min)\n";
+    return r;
+  }
+
+  static constexpr const char* scour_case_file = "scour/jet.toml";
 };
 
 }  // namespace
 
 void register_demo_case(CaseRegistry& r) {
   r.add({.name = "demo",
-         .doc = "the built-in showcase (`erosim demo`): the calculators on bundled example cases"},
+         .doc = "the built-in showcase (`erosim demo`): the JET scour by mesh morphing of the dissertation's "
+                "§3.3, then the calculators on bundled example cases"},
         [] { return std::make_unique<DemoCase>(); });
 }
 

@@ -12,10 +12,22 @@
 //              hole_velocity_m_per_s (het), nozzle_velocity_m_per_s (jet), flow_rate_m3_per_s (bet;
 //              any geometry: converted with the inlet area), or pressure_drop_pa (pipe, channel, het)
 //   [turbulence] model (default per geometry), intensity, length_scale_mm, roughness_constant
-//   [boundary.soil] roughness_height_mm (k_s of the soil, default 0); other walls smooth unless
-//              [boundary.walls] roughness_height_mm
+//   [boundary.soil] roughness_height_mm (k_s of the soil patch, default 0);
+//   [boundary.walls] roughness_height_mm (k_s of every other wall: nozzle, tank, rods, chambers,
+//              the EFA's steel floor; default 0, smooth).
 //   [mesh]     MeshControls (first_cell_mm / target_y_plus, growth, refinement, wedge_angle_deg)
-//   [solver]   max_iterations, tolerance, consistent (SIMPLEC), alpha_u, alpha_p, allow_unconverged
+//   [solver]   max_iterations (3000), tolerance (1e-4), consistent (SIMPLEC), alpha_u, alpha_p,
+//              convection ("linear_upwind" | "upwind"), allow_unconverged (false); defaults: ducts
+//              (pipe, channel, EFA) SIMPLEC 0.9/1 with upwind, JET/HET/BET SIMPLE 0.7/0.3 with
+//              linear-upwind (see geometry_flow.cpp)
+//
+// Boundary conditions: ducts (pipe, channel, EFA) a fully developed inlet profile (1/7 power law
+// turbulent, parabola laminar) scaled to the bulk velocity, or a fixed inlet pressure for a
+// pressure drop; HET uniform inlet over the upstream chamber (+x); JET uniform inlet at the top of
+// the supply pipe with U0 (d/D_supply)^2 (-x); BET uniform inlet at the top of the rod bore (-x),
+// out through the annulus. Outlets: fixed pressure 0, zero-gradient velocity. Walls no-slip with
+// the model's wall treatment. k_epsilon: inlet and initial k = 1.5 (I U)^2, eps = C_mu^0.75
+// k^1.5 / l (inlet with the inlet velocity, interior with the reference velocity).
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,18 +61,23 @@ struct GeometryFlowSetup {
   /// Mean velocity through the inlet (m/s) after converting the driving quantity; for a pressure
   /// drop the estimate used to size the mesh and initialise the flow.
   double inlet_velocity = 0.0;
-  double pressure_drop = 0.0;  ///< Pa, > 0 when the flow is pressure driven
+  double pressure_drop = 0.0;       ///< Pa, > 0 when the flow is pressure driven
   double reference_velocity = 0.0;  ///< the velocity the Reynolds number is built on (nozzle, hole, bulk)
   double reference_length = 0.0;    ///< the length of that Reynolds number (nozzle, hole, hydraulic diameter)
 
   std::string turbulence_model;  ///< registry name
-  TurbulenceOptions turbulence;  ///< roughness_height = soil k_s
-  double wall_roughness = 0.0;   ///< k_s of the non-soil walls
+  TurbulenceOptions turbulence;  ///< roughness_height = wall_roughness, patch_roughness {soil}
+  double soil_roughness = 0.0;   ///< k_s of the soil patch (m)
+  double wall_roughness = 0.0;   ///< k_s of the other walls (m)
   double intensity = 0.05;       ///< inlet turbulence intensity
   double length_scale = 0.0;     ///< inlet turbulence length scale (m); 0 = 0.07 x inlet size
 
   SimpleControls controls;
   bool allow_unconverged = false;
+  /// Cold start: this many iterations with the relaxation factors times startup_relaxation
+  /// ([solver] startup_iterations: 100 for JET/HET/BET, 0 for ducts; startup_relaxation 0.7).
+  int startup_iterations = 0;
+  double startup_relaxation = 0.7;
 
   /// Reads [geometry], [fluid], [flow], [turbulence], [boundary], [mesh], [solver] of `root`.
   static GeometryFlowSetup from_config(const core::Section& root);
@@ -75,11 +92,12 @@ struct SoilShearPoint {
                             ///< (radially outwards for the JET and the BET bottom, up the BET side,
                             ///< downstream otherwise); negative in recirculation
   Vec3 shear_vector;        ///< Pa, the traction the fluid exerts on the soil
+  double area = 0;          ///< m^2, face area (of the wedge face for axisymmetric meshes)
 };
 
 /// A soil boundary profile: one list for most geometries, two for the BET ("bottom", "side").
 struct SoilShearProfile {
-  std::string name;  ///< "soil", or "bottom" / "side" for the BET
+  std::string name;                    ///< "soil", or "bottom" / "side" for the BET
   std::vector<SoilShearPoint> points;  ///< ordered by position
   double peak() const;                 ///< max shear_stress (signed, so the largest positive value)
   double peak_position() const;        ///< position of the peak (m)
@@ -130,6 +148,7 @@ class GeometryFlow {
   std::unique_ptr<FvMesh> fv_;
   std::unique_ptr<IncompressibleFlow> flow_;
   std::unique_ptr<TurbulenceModel> turbulence_;
+  bool solved_once_ = false;
 };
 
 /// The mesh the setup describes (generators.hpp), without a flow.

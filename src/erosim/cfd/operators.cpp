@@ -178,8 +178,12 @@ std::vector<double> laplacian(const std::vector<double>& gamma_face, const Scala
 
 namespace fvm {
 
+namespace {
+// The Laplacian with its non-orthogonal correction from `given` (the Gauss gradient of each
+// component of psi) when set, else computed here.
 template <class T>
-FvMatrix<T> laplacian(const std::vector<double>& gamma, Field<T>& psi, bool corrected) {
+FvMatrix<T> laplacian_impl(const std::vector<double>& gamma, Field<T>& psi, bool corrected,
+                           const std::array<const std::vector<Vec3>*, 3>* given) {
   const FvMesh& fv = psi.fv();
   const Mesh& m = fv.mesh();
   FvMatrix<T> M(psi);
@@ -205,16 +209,22 @@ FvMatrix<T> laplacian(const std::vector<double>& gamma, Field<T>& psi, bool corr
   bool non_orthogonal = false;
   for (label f = 0; f < ni && !non_orthogonal; ++f) non_orthogonal = norm2(fv.correction(f)) > 1e-20;
   if (corrected && non_orthogonal) {
-    std::array<std::vector<Vec3>, 3> g;
-    if constexpr (Traits<T>::n == 1)
-      g[0] = fvc::grad(psi);
-    else
-      g = fvc::grad(psi);
+    std::array<std::vector<Vec3>, 3> own_g;
+    std::array<const std::vector<Vec3>*, 3> g{};
+    if (given) {
+      g = *given;
+    } else {
+      if constexpr (Traits<T>::n == 1)
+        own_g[0] = fvc::grad(psi);
+      else
+        own_g = fvc::grad(psi);
+      for (int k = 0; k < 3; ++k) g[k] = &own_g[k];
+    }
     for (label f = 0; f < ni; ++f) {
       const label P = m.owner()[f], N = m.neighbour()[f];
       const double w = m.weights()[f];
       for (int k = 0; k < Traits<T>::n; ++k) {
-        const Vec3 gf = w * g[k][P] + (1 - w) * g[k][N];
+        const Vec3 gf = w * (*g[k])[P] + (1 - w) * (*g[k])[N];
         const double corr = gamma[f] * m.face_mag_areas()[f] * dot(fv.correction(f), gf);
         Traits<T>::set(M.source[P], k, Traits<T>::get(M.source[P], k) - corr);
         Traits<T>::set(M.source[N], k, Traits<T>::get(M.source[N], k) + corr);
@@ -222,6 +232,23 @@ FvMatrix<T> laplacian(const std::vector<double>& gamma, Field<T>& psi, bool corr
     }
   }
   return M;
+}
+}  // namespace
+
+template <class T>
+FvMatrix<T> laplacian(const std::vector<double>& gamma, Field<T>& psi, bool corrected) {
+  return laplacian_impl(gamma, psi, corrected, nullptr);
+}
+
+FvMatrix<double> laplacian(const std::vector<double>& gamma, ScalarField& psi, const std::vector<Vec3>& g) {
+  const std::array<const std::vector<Vec3>*, 3> given{&g, nullptr, nullptr};
+  return laplacian_impl(gamma, psi, true, &given);
+}
+
+FvMatrix<Vec3> laplacian(const std::vector<double>& gamma, VectorField& psi,
+                         const std::array<std::vector<Vec3>, 3>& g) {
+  const std::array<const std::vector<Vec3>*, 3> given{&g[0], &g[1], &g[2]};
+  return laplacian_impl(gamma, psi, true, &given);
 }
 
 template <class T>

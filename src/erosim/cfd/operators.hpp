@@ -45,6 +45,13 @@ namespace fvm {
 /// when `corrected`.
 template <class T>
 FvMatrix<T> laplacian(const std::vector<double>& gamma_face, Field<T>& psi, bool corrected = true);
+/// As above (corrected), the non-orthogonal correction taken from the given Gauss gradient of the
+/// current psi (fvc::grad(psi): for a vector g[component][cell]), for a caller that has computed it
+/// already; the result is the same to the bit.
+FvMatrix<double> laplacian(const std::vector<double>& gamma_face, ScalarField& psi,
+                           const std::vector<Vec3>& grad_psi);
+FvMatrix<Vec3> laplacian(const std::vector<double>& gamma_face, VectorField& psi,
+                         const std::array<std::vector<Vec3>, 3>& grad_psi);
 template <class T>
 FvMatrix<T> laplacian(double gamma, Field<T>& psi, bool corrected = true) {
   return laplacian(std::vector<double>(psi.fv().n_faces(), gamma), psi, corrected);

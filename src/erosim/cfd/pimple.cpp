@@ -196,8 +196,19 @@ PimpleStepResult IncompressibleFlow::step(const PimpleControls& c) {
         phiHbyA[f] = af[f] * (U.bc_of_face(f) == BcType::fixed_value ? dot(U.face_value(f), m.face_areas()[f])
                                                                      : phiHbyA[f]);
       if (c.consistent) {
+        // snGrad p with its non-orthogonal part, as in SIMPLEC (simple.cpp): the pressure
+        // Laplacian carries that part with rAtU.
+        bool non_orth = false;
+        for (label f = 0; f < ni && !non_orth; ++f) non_orth = norm2(fv.correction(f)) > 1e-20;
+        std::vector<Vec3> gpc;
+        if (non_orth) gpc = fvc::grad(p);
         for (label f = 0; f < ni; ++f) {
-          const double sn = (p.cells[m.neighbour()[f]] - p.cells[m.owner()[f]]) * m.delta_coeffs()[f];
+          const label P = m.owner()[f], N = m.neighbour()[f];
+          double sn = (p.cells[N] - p.cells[P]) * m.delta_coeffs()[f];
+          if (non_orth) {
+            const double w = m.weights()[f];
+            sn += dot(fv.correction(f), w * gpc[P] + (1 - w) * gpc[N]);
+          }
           phiHbyA[f] += af2[f] * (rAtUf[f] - rAUf[f]) * m.face_mag_areas()[f] * sn;
         }
         for (label f = ni; f < nf; ++f)

@@ -90,11 +90,22 @@ ResidualRecord IncompressibleFlow::iterate(const SimpleControls& c, int iteratio
 
   // ---- momentum predictor ----
   const std::vector<double> nu_eff = nu_eff_faces();
-  FvMatrix<Vec3> UEqn = fvm::div(phi, U, c.convection, c.gradient) - fvm::laplacian(nu_eff, U);
+  // The Gauss gradient of U is shared by the Laplacian's non-orthogonal correction and the
+  // transposed stress (same U, same scheme: the same result as computing it in each).
+  bool non_orth = false;
+  for (label f = 0; f < ni && !non_orth; ++f) non_orth = norm2(fv.correction(f)) > 1e-20;
+  const bool transposed = c.transposed_stress && has_turbulence();
+  std::array<std::vector<Vec3>, 3> gU;
+  if (non_orth || transposed) gU = fvc::grad(U);
+  FvMatrix<Vec3> UEqn = fvm::div(phi, U, c.convection, c.gradient) -
+                        (non_orth ? fvm::laplacian(nu_eff, U, gU) : fvm::laplacian(nu_eff, U));
   if (c.bounded) UEqn -= fvm::Sp(fvc::div(fv, phi), U);
-  if (c.transposed_stress && has_turbulence()) UEqn == transposed_stress(nu_eff);
+  if (transposed) UEqn == transposed_stress_of(gU, nu_eff, nullptr);
   UEqn.relax(c.alpha_u);
   const std::vector<Vec3> gradp = fvc::grad(p, c.gradient);
+  // The Gauss gradient of the pressure before this iteration's correction: reused below where
+  // the same gradient is wanted (gradp itself when the scheme is Gauss).
+  const bool gradp_is_gauss = c.gradient == Gradient::gauss;
   {
     FvMatrix<Vec3> eq = UEqn;
     std::vector<Vec3> mgp(nc);
@@ -130,8 +141,21 @@ ResidualRecord IncompressibleFlow::iterate(const SimpleControls& c, int iteratio
     std::vector<double> rAtU(nc);
     for (label i = 0; i < nc; ++i) rAtU[i] = 1.0 / (1.0 / rAU[i] - H1[i]);
     const std::vector<double> rAtUf = fvc::interpolate(rAtU, fv);
+    // snGrad p with its non-orthogonal part k . (grad p)_f, as OpenFOAM's fvc::snGrad with a
+    // `corrected` scheme: the pressure equation and correct_flux carry that part with rAtU, so
+    // without it here a converged SIMPLEC flux would keep (rAtU - rAU)_f |S| k . grad p of
+    // spurious divergence on non-orthogonal cells (the JET's nozzle contraction: continuity
+    // error 0.8 from a converged field, then divergence; docs/validation.md §7 "Solver speed").
+    std::vector<Vec3> gpc;
+    if (non_orth && !gradp_is_gauss) gpc = fvc::grad(p);
+    const std::vector<Vec3>& gpf = gradp_is_gauss ? gradp : gpc;
     for (label f = 0; f < ni; ++f) {
-      const double sn = (p.cells[m.neighbour()[f]] - p.cells[m.owner()[f]]) * m.delta_coeffs()[f];
+      const label P = m.owner()[f], N = m.neighbour()[f];
+      double sn = (p.cells[N] - p.cells[P]) * m.delta_coeffs()[f];
+      if (non_orth) {
+        const double w = m.weights()[f];
+        sn += dot(fv.correction(f), w * gpf[P] + (1 - w) * gpf[N]);
+      }
       phiHbyA[f] += (rAtUf[f] - rAUf[f]) * m.face_mag_areas()[f] * sn;
     }
     for (label f = ni; f < nf; ++f)
@@ -149,7 +173,9 @@ ResidualRecord IncompressibleFlow::iterate(const SimpleControls& c, int iteratio
   const std::vector<double> p_prev = p.cells;
   FvMatrix<double> pEqn(p);
   for (int corr = 0; corr <= c.non_orthogonal_correctors; ++corr) {
-    pEqn = fvm::laplacian(rAUf, p, true);
+    // First pass: p is still the one gradp was computed from.
+    pEqn = corr == 0 && gradp_is_gauss && non_orth ? fvm::laplacian(rAUf, p, gradp)
+                                                   : fvm::laplacian(rAUf, p, true);
     pEqn == fvc::div(fv, phiHbyA);
     if (!p_fixed_somewhere_) pEqn.set_reference(0, 0.0);
     const auto perf = pEqn.solve(*p_solver_);
@@ -234,10 +260,16 @@ SimpleResult IncompressibleFlow::solve_steady(const SimpleControls& c,
 
 std::vector<Vec3> IncompressibleFlow::transposed_stress(const std::vector<double>& nu_f,
                                                         const std::vector<double>* alpha_f) const {
+  return transposed_stress_of(fvc::grad(U), nu_f, alpha_f);
+}
+
+std::vector<Vec3> IncompressibleFlow::transposed_stress_of(const std::array<std::vector<Vec3>, 3>& g,
+                                                           const std::vector<double>& nu_f,
+                                                           const std::vector<double>* alpha_f) const {
+  // g[i][cell] = grad U_i, g[i][cell][j] = dU_i/dx_j (the Gauss gradient of the current U)
   const FvMesh& fv = *fv_;
   const Mesh& m = fv.mesh();
   const label nc = fv.n_cells(), ni = fv.n_internal(), nf = fv.n_faces();
-  const auto g = fvc::grad(U);  // g[i][cell] = grad U_i, g[i][cell][j] = dU_i/dx_j
   // S . dev2(T(grad U)): component j = sum_i S_i dU_i/dx_j - 2/3 div(U) S_j.
   auto term = [](const std::array<Vec3, 3>& G, const Vec3& S) {
     const double tr = G[0].x + G[1].y + G[2].z;

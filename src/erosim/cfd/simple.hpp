@@ -136,6 +136,10 @@ class IncompressibleFlow {
   void correct_flux(const FvMatrix<double>& pEqn, const std::vector<double>& phiHbyA,
                     const std::vector<double>& gamma_f);
   void check_finite(const char* field, int iteration) const;
+  /// transposed_stress from a given Gauss gradient of the current U (g[component][cell]).
+  std::vector<Vec3> transposed_stress_of(const std::array<std::vector<Vec3>, 3>& g,
+                                         const std::vector<double>& nu_eff_f,
+                                         const std::vector<double>* alpha_faces) const;
 
   // Old time levels of the transient solver.
   struct OldTime {

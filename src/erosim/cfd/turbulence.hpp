@@ -118,6 +118,8 @@ namespace erosim::cfd {
 
 struct TurbulenceOptions {
   double roughness_height = 0.0;      ///< equivalent sand-grain roughness k_s of the walls (m)
+  /// k_s of named wall patches (m) where it differs from roughness_height (the rough soil).
+  std::vector<std::pair<std::string, double>> patch_roughness;
   double kappa = 0.41;                ///< von Karman constant
   double E = 9.8;                     ///< log-law constant (B = ln E / kappa)
   double roughness_constant = 0.327;  ///< C_s of the roughness function (E/30, see above)
@@ -127,7 +129,9 @@ struct TurbulenceOptions {
   bool two_layer = true;
   Convection convection = Convection::upwind;
   SolverControls solver{"pbicgstab", "diagonal", 1e-12, 0.1, 200};
-  WallLawConstants wall_law() const { return {kappa, E, roughness_height, roughness_constant}; }
+  WallLawConstants wall_law() const {
+    return {kappa, E, roughness_height, roughness_constant, false, patch_roughness};
+  }
 };
 
 class TurbulenceModel {

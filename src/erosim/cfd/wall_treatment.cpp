@@ -58,10 +58,18 @@ double spalding_dudy_plus(double u_plus, double kappa, double E, double fr) {
   return 1.0 / (1.0 + dt);  // y+ = u+ + tail(u+)  ->  dy+/du+ = 1 + tail'
 }
 
+double WallLawConstants::roughness_of(const std::string& patch) const {
+  for (const auto& [name, ks] : patch_roughness)
+    if (name == patch) return ks;
+  return roughness_height;
+}
+
 std::vector<WallFaceLaw> evaluate_wall_law(const IncompressibleFlow& fl, const WallLawConstants& c) {
   const FvMesh& fv = fl.fv();
   const Mesh& m = fv.mesh();
   const double nu = fl.nu(), kap = c.kappa, E = c.E;
+  std::vector<double> ks_of_patch;
+  for (const auto& P : m.patches()) ks_of_patch.push_back(c.roughness_of(P.name));
   std::vector<WallFaceLaw> out;
   for (label f = fv.n_internal(); f < fv.n_faces(); ++f) {
     if (fv.type(f) != PatchType::wall) continue;
@@ -74,16 +82,17 @@ std::vector<WallFaceLaw> evaluate_wall_law(const IncompressibleFlow& fl, const W
     // k_s+ from the law's own u_tau (a fixed point, contracting since u_tau falls slowly with f_r):
     // taking u* from k_P instead couples f_r to the k equation and oscillates where f_r changes
     // quickly with k_s+ (the transitional range).
+    const double ks = ks_of_patch[fv.patch(f)];
     double fr = 1.0, ut = spalding_u_tau(w.U_t, w.y, nu, kap, E, fr, c.origin_shift);
-    if (c.roughness_height > 0)
+    if (ks > 0)
       for (int it = 0; it < 50; ++it) {
-        const double fr_new = roughness_factor(ut * c.roughness_height / nu, c.roughness_constant);
+        const double fr_new = roughness_factor(ut * ks / nu, c.roughness_constant);
         const double ut_new = spalding_u_tau(w.U_t, w.y, nu, kap, E, fr_new, c.origin_shift);
         const bool done = std::abs(ut_new - ut) < 1e-10 * ut;
         fr = fr_new, ut = ut_new;
         if (done) break;
       }
-    w.u_tau = ut, w.f_r = fr, w.ks_plus = ut * c.roughness_height / nu;
+    w.u_tau = ut, w.f_r = fr, w.ks_plus = ut * ks / nu;
     const double tau_w = ut * ut;
     w.nu_t_wall = w.U_t > 0 ? std::max(0.0, tau_w * w.y / w.U_t - nu) : 0.0;
     w.dudy_plus = ut > 0 ? spalding_dudy_plus(w.U_t / ut, kap, E, fr) : 1.0;

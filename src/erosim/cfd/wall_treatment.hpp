@@ -8,6 +8,8 @@
 //  * per wall face: u_tau, f_r, du+/dy+ at the cell centre, the wall-face nu_t that makes
 //    nu_eff U_t / y = u_tau^2, and the wall-cell production tau_turb dU/dy.
 // The models add their own wall-cell value of the dissipation variable (epsilon or omega).
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "erosim/cfd/simple.hpp"
@@ -36,6 +38,11 @@ struct WallLawConstants {
   double roughness_height = 0.0;      ///< k_s (m)
   double roughness_constant = 0.327;  ///< C_s
   bool origin_shift = false;          ///< see spalding_u_tau
+  /// k_s of named wall patches (m), overriding roughness_height there: the soil of an erosion test
+  /// is rough while the steel or acrylic walls around it are smooth (dissertation §3.2, RH sweeps).
+  std::vector<std::pair<std::string, double>> patch_roughness;
+  /// k_s of the patch named `patch`.
+  double roughness_of(const std::string& patch) const;
 };
 
 /// The law of the wall evaluated on one wall face.

@@ -36,7 +36,10 @@
 //     history row, outputs; divergence check (NumericalError with time, cell and field)
 //   each phase timed (CouplingTimers); the profile goes to log.txt at the end.
 //
-// Planned case keys of the `cfddem` case type (issue 6), SI with the unit in the name:
+// Implemented in coupled_solver.hpp (CoupledSolver::step, which also gives the grains the fluid
+// velocity reconstructed from the face fluxes, see there) and the `cfddem` case type
+// (cases/cfddem_case.cpp, keys in docs/guide/cfddem.md). The original plan of the case keys, SI
+// with the unit in the name (a box column only so far; [dem]/[packing] became [particles]):
 //   [cfddem]          end_time_s, fluid_time_step_s, dem_time_step_s (must divide the fluid step),
 //                     output_interval_s
 //   [fluid]           density_kg_per_m3, viscosity_pa_s, turbulence = "laminar" | "k_epsilon",

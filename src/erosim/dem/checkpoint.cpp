@@ -163,6 +163,8 @@ std::vector<double> Simulation::restore(std::string_view data) {
   wall_point_.resize(walls_.size());
   for (std::size_t k = 0; k < walls_.size(); ++k)
     wall_point_[k] = walls_[k].point + walls_[k].velocity * time_;
+  refresh_wall_reach();
+  build_wall_candidates(false);  // (derived data: not in the checkpoint)
   pair_result_.assign(nl_.pairs(), PairResult{});
   max_disp2_ = 0;
   stale_ = false;

@@ -35,7 +35,36 @@ void compact_one(std::vector<T>& a, const std::vector<char>& keep) {
     if (keep[i]) a[k++] = a[i];
   a.resize(k);
 }
+template <class T>
+void permute_one(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& tmp) {
+  tmp.resize(a.size());
+  const long n = static_cast<long>(a.size());
+#pragma omp parallel for schedule(static) if (n > 4096)
+  for (long k = 0; k < n; ++k) tmp[static_cast<std::size_t>(k)] = a[order[static_cast<std::size_t>(k)]];
+  a.swap(tmp);
+}
 }  // namespace
+
+void Particles::permute(const std::vector<std::uint32_t>& order) {
+  std::vector<Vec3> tv;
+  std::vector<double> td;
+  permute_one(x, order, tv);
+  permute_one(v, order, tv);
+  permute_one(w, order, tv);
+  permute_one(f, order, tv);
+  permute_one(t, order, tv);
+  permute_one(radius, order, td);
+  permute_one(mass, order, td);
+  permute_one(inertia, order, td);
+  permute_one(inv_mass, order, td);
+  permute_one(inv_inertia, order, td);
+  std::vector<std::int64_t> ti;
+  permute_one(id, order, ti);
+  std::vector<int> tm;
+  permute_one(material, order, tm);
+  std::vector<std::uint32_t> tf;
+  permute_one(flags, order, tf);
+}
 
 void Particles::compact(const std::vector<char>& keep) {
   compact_one(id, keep);

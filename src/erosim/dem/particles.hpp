@@ -32,6 +32,8 @@ struct Particles {
                   const Vec3& omega = {}, std::int64_t pid = -1, std::uint32_t flag = 0);
   /// Remove the particles whose keep[i] is false, preserving the order of the rest.
   void compact(const std::vector<char>& keep);
+  /// Reorder: the particle at new index k is the one at old index order[k] (a permutation).
+  void permute(const std::vector<std::uint32_t>& order);
   void reserve(std::size_t n);
 
   double kinetic_energy() const;                     ///< translational + rotational (J)

@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -22,9 +23,9 @@ const char* phase_name(Phase p) {
     case Phase::neighbour:
       return "neighbour";
     case Phase::pair:
-      return "pair_forces";
+      return "pair_and_wall_forces";
     case Phase::wall_reduce:
-      return "wall_forces_and_reduce";
+      return "reduce";
     case Phase::post_force:
       return "post_force";
     default:
@@ -36,6 +37,13 @@ namespace {
 using Clock = std::chrono::steady_clock;
 // Below this many particles a parallel region costs more than it saves.
 constexpr long parallel_threshold = 512;
+// Particles per block of the pair loop: the unit of the OpenMP schedule and of the wall-force
+// partial sums (summed in block order, so wall forces do not depend on the thread count either).
+constexpr long wall_block = 128;
+
+bool same(const Vec3& a, const Vec3& b) {
+  return a.x == b.x && a.y == b.y && a.z == b.z;
+}
 
 /// Times one phase of the step skeleton into its accumulator.
 class PhaseTimer {
@@ -137,14 +145,16 @@ void Simulation::step() {
     pair_forces();
   }
   {
+    // without a post_force hook the final half-kick of each particle follows its reduction in the
+    // same pass (the same arithmetic: one parallel region and one sweep over the arrays fewer)
     PhaseTimer t(T[static_cast<int>(Phase::wall_reduce)]);
-    wall_forces_and_reduce();
+    wall_forces_and_reduce(!post_force);
   }
   if (post_force) {
-    PhaseTimer t(T[static_cast<int>(Phase::post_force)]);
-    post_force(*this);
-  }
-  {
+    {
+      PhaseTimer t(T[static_cast<int>(Phase::post_force)]);
+      post_force(*this);
+    }
     PhaseTimer t(T[static_cast<int>(Phase::integrate)]);
     final_integrate();
   }
@@ -165,15 +175,18 @@ void Simulation::initial_integrate() {
   const std::uint32_t* fl = p_.flags.data();
   const Vec3* x0 = x_at_build_.data();
   double md = 0;
-#pragma omp parallel for schedule(static) reduction(max : md) if (n > parallel_threshold)
-  for (long i = 0; i < n; ++i) {
-    if (!(fl[i] & fixed_motion)) {
-      v[i] += f[i] * (dtf * im[i]);
-      w[i] += t[i] * (dtf * ii[i]);
+  const int nt = n > parallel_threshold ? omp_get_max_threads() : 1;
+  const long* rg = thread_ranges(nt).data();
+#pragma omp parallel num_threads(nt) reduction(max : md) if (nt > 1)
+  for (int th = omp_get_thread_num(); th < nt; th += omp_get_num_threads())
+    for (long i = rg[th]; i < rg[th + 1]; ++i) {
+      if (!(fl[i] & fixed_motion)) {
+        v[i] += f[i] * (dtf * im[i]);
+        w[i] += t[i] * (dtf * ii[i]);
+      }
+      x[i] += v[i] * dt;
+      md = std::max(md, norm2(x[i] - x0[i]));
     }
-    x[i] += v[i] * dt;
-    md = std::max(md, norm2(x[i] - x0[i]));
-  }
   max_disp2_ = md;
   for (std::size_t k = 0; k < walls_.size(); ++k)
     wall_point_[k] = walls_[k].point + walls_[k].velocity * (time_ + dt_);
@@ -189,12 +202,15 @@ void Simulation::final_integrate() {
   const double* im = p_.inv_mass.data();
   const double* ii = p_.inv_inertia.data();
   const std::uint32_t* fl = p_.flags.data();
-#pragma omp parallel for schedule(static) if (n > parallel_threshold)
-  for (long i = 0; i < n; ++i) {
-    if (fl[i] & fixed_motion) continue;
-    v[i] += f[i] * (dtf * im[i]);
-    w[i] += t[i] * (dtf * ii[i]);
-  }
+  const int nt = n > parallel_threshold ? omp_get_max_threads() : 1;
+  const long* rg = thread_ranges(nt).data();
+#pragma omp parallel num_threads(nt) if (nt > 1)
+  for (int th = omp_get_thread_num(); th < nt; th += omp_get_num_threads())
+    for (long i = rg[th]; i < rg[th + 1]; ++i) {
+      if (fl[i] & fixed_motion) continue;
+      v[i] += f[i] * (dtf * im[i]);
+      w[i] += t[i] * (dtf * ii[i]);
+    }
 }
 
 bool Simulation::neighbours_stale() const {
@@ -264,6 +280,104 @@ void Simulation::remove_escaped() {
   p_.compact(keep);
 }
 
+void Simulation::sort_particles(const std::vector<std::uint32_t>& cell_of) {
+  // Counting sort by linked cell, stable (ties keep their index order): deterministic and the same
+  // on any thread count. order[new] = old.
+  const std::size_t n = p_.size();
+  const std::size_t ncell = cell_start_.size() - 1;
+  std::vector<std::uint32_t> start(ncell + 1, 0), order(n), inv(n);
+  for (std::size_t i = 0; i < n; ++i) ++start[cell_of[i] + 1];
+  for (std::size_t c = 0; c < ncell; ++c) start[c + 1] += start[c];
+  for (std::size_t i = 0; i < n; ++i) order[start[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  bool identity = true;
+  for (std::size_t k = 0; k < n && identity; ++k) identity = order[k] == k;
+  if (identity) return;
+  for (std::size_t k = 0; k < n; ++k) inv[order[k]] = static_cast<std::uint32_t>(k);
+  p_.permute(order);
+  {
+    std::vector<std::uint32_t> c(n);
+    for (std::size_t k = 0; k < n; ++k) c[k] = cell_of[order[k]];
+    cell_of_.swap(c);
+  }
+  const std::size_t nw = walls_.size();
+  if (nw) {
+    std::vector<ContactHistory> wh(wall_history_.size());
+    for (std::size_t k = 0; k < n; ++k)
+      std::copy_n(wall_history_.begin() + static_cast<std::ptrdiff_t>(order[k] * nw), nw,
+                  wh.begin() + static_cast<std::ptrdiff_t>(k * nw));
+    wall_history_.swap(wh);
+  }
+  // The old list in the new indices, for the history carry-over of the rebuild. Only touching pairs
+  // carry history (the others' is clear). When the owner changes (new i > new j) the pair is seen
+  // from the other side: the tangential spring and the EPSD torque, stored for i, change sign.
+  if (nl_.offset.size() == n + 1) {
+    struct Carried {
+      std::uint32_t i, j;
+      ContactHistory h;
+    };
+    std::vector<Carried> c;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::uint32_t q = nl_.offset[i]; q < nl_.offset[i + 1]; ++q) {
+        if (!nl_.history[q].touching) continue;
+        Carried e{inv[i], inv[nl_.partner[q]], nl_.history[q]};
+        if (e.i > e.j) {
+          std::swap(e.i, e.j);
+          e.h.shear = -e.h.shear;
+          e.h.roll = -e.h.roll;
+        }
+        c.push_back(e);
+      }
+    std::sort(c.begin(), c.end(),
+              [](const Carried& a, const Carried& b) { return a.i < b.i || (a.i == b.i && a.j < b.j); });
+    NeighbourList r;
+    r.offset.assign(n + 1, 0);
+    r.partner.resize(c.size());
+    r.history.resize(c.size());
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      ++r.offset[c[k].i + 1];
+      r.partner[k] = c[k].j;
+      r.history[k] = c[k].h;
+    }
+    for (std::size_t i = 0; i < n; ++i) r.offset[i + 1] += r.offset[i];
+    nl_ = std::move(r);
+  }
+  ++sorts_;
+}
+
+void Simulation::build_wall_candidates(bool at_build) {
+  // A static plane wall (the box sides of a bed) is checked only for the particles within reach +
+  // skin of it at the build: no particle moves more than skin/2 before the next build (the margin
+  // is the full skin). After a restore the build positions are gone, so the margin from the current
+  // positions is twice the skin (skin/2 already moved + skin/2 still to go, doubled).
+  const std::size_t nw = walls_.size(), n = p_.size();
+  wall_at_build_.resize(nw);
+  always_walls_ = nw > 64 ? ~std::uint64_t{0} : 0;
+  for (std::size_t k = 0; k < nw; ++k) {
+    const Wall& w = walls_[k];
+    wall_at_build_[k] = WallAtBuild{w.point, w.normal, w.velocity, wall_reach_[k]};
+    if (k < 64 && !(w.type == Wall::Type::plane && same(w.velocity, Vec3{})))
+      always_walls_ |= std::uint64_t{1} << k;
+  }
+  wall_mask_.assign(n, 0);
+  if (nw > 64) return;
+  const double margin = at_build ? skin_ : 2.0 * skin_;
+  const Vec3* x = p_.x.data();
+  const double* rad = p_.radius.data();
+  std::uint64_t* mask = wall_mask_.data();
+  const long nl = static_cast<long>(n);
+#pragma omp parallel for schedule(static) if (nl > parallel_threshold)
+  for (long il = 0; il < nl; ++il) {
+    const std::size_t i = static_cast<std::size_t>(il);
+    std::uint64_t m = 0;
+    for (std::size_t k = 0; k < nw; ++k) {
+      if (always_walls_ & (std::uint64_t{1} << k)) continue;
+      const double d = dot(x[i] - wall_point_[k], walls_[k].normal);
+      if (d < rad[i] + wall_reach_[k] + margin) m |= std::uint64_t{1} << k;
+    }
+    mask[i] = m;
+  }
+}
+
 void Simulation::rebuild_neighbours() {
   if (wall_history_.size() != walls_.size() * p_.size()) {
     // particles were added since setup(): start their wall history empty
@@ -272,6 +386,8 @@ void Simulation::rebuild_neighbours() {
   }
   remove_escaped();
   const std::size_t n = p_.size();
+  const long nl_count = static_cast<long>(n);
+  const bool par = nl_count > parallel_threshold;
   const Domain& D = settings_.domain;
   for (double r : p_.radius) max_radius_ = std::max(max_radius_, r);
   const double cutoff_max = 2.0 * max_radius_ + skin_ + reach_;
@@ -296,44 +412,57 @@ void Simulation::rebuild_neighbours() {
     if (!(cl[k] > 0)) cl[k] = cs;
   }
   const std::size_t ncell = static_cast<std::size_t>(nc[0]) * nc[1] * nc[2];
-  std::vector<std::uint32_t> cell_of(n);
   auto cell_coord = [&](const Vec3& x, int k) {
     int c = static_cast<int>(std::floor((x[k] - D.lo[k]) / cl[k]));
     return std::clamp(c, 0, nc[k] - 1);
   };
-  cell_start_.assign(ncell + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3& x = p_.x[i];
-    const std::size_t c =
-        (static_cast<std::size_t>(cell_coord(x, 2)) * nc[1] + cell_coord(x, 1)) * nc[0] + cell_coord(x, 0);
-    cell_of[i] = static_cast<std::uint32_t>(c);
-    ++cell_start_[c + 1];
+  cell_of_.resize(n);
+  {
+    const Vec3* x = p_.x.data();
+    std::uint32_t* co = cell_of_.data();
+#pragma omp parallel for schedule(static) if (par)
+    for (long il = 0; il < nl_count; ++il) {
+      const Vec3& xi = x[il];
+      co[il] = static_cast<std::uint32_t>(
+          (static_cast<std::size_t>(cell_coord(xi, 2)) * nc[1] + cell_coord(xi, 1)) * nc[0] +
+          cell_coord(xi, 0));
+    }
   }
+  cell_start_.assign(ncell + 1, 0);
+  // Spatial sort at fixed build counts (deterministic, and restored with builds_ by a checkpoint).
+  if (settings_.sort_interval > 0 && n >= settings_.sort_min_particles &&
+      builds_ % settings_.sort_interval == 0 && (!post_force || settings_.sort_with_post_force))
+    sort_particles(cell_of_);
+  // Bin the particles (a counting sort of the indices by cell; after a spatial sort the identity).
+  for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
   for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
   cell_particles_.resize(n);
-  {
-    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) cell_particles_[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
-  }
+  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) cell_particles_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
 
   // Half list (j > i) from the 27-cell stencil, gathered per thread in index order.
   const bool any_periodic = D.periodic[0] || D.periodic[1] || D.periodic[2];
-  std::vector<std::uint32_t> count(n + 1, 0);
+  count_.assign(n + 1, 0);
   const int nthreads = omp_get_max_threads();
-  std::vector<std::vector<std::uint32_t>> buf(nthreads);
-  std::vector<std::size_t> first(nthreads, n), last(nthreads, 0);
+  thread_pairs_.resize(static_cast<std::size_t>(nthreads));
+  thread_first_.assign(static_cast<std::size_t>(nthreads), n);
+  thread_last_.assign(static_cast<std::size_t>(nthreads), 0);
   const double skin_reach = skin_ + reach_;
-#pragma omp parallel if (static_cast <long>(n) > parallel_threshold)
+  bool wraps_onto_itself = false;
+  for (int k = 0; k < 3; ++k) wraps_onto_itself = wraps_onto_itself || (D.periodic[k] && nc[k] < 3);
+#pragma omp parallel if (par)
   {
     const int tid = omp_get_thread_num();
-    auto& out = buf[tid];
+    auto& out = thread_pairs_[static_cast<std::size_t>(tid)];
+    out.clear();
+    std::size_t first = n, last = 0;
     std::vector<std::uint32_t> mine;
     std::array<std::size_t, 27> cells{};
 #pragma omp for schedule(static)
-    for (long il = 0; il < static_cast<long>(n); ++il) {
+    for (long il = 0; il < nl_count; ++il) {
       const std::size_t i = static_cast<std::size_t>(il);
-      first[tid] = std::min(first[tid], i);
-      last[tid] = std::max(last[tid], i + 1);
+      first = std::min(first, i);
+      last = std::max(last, i + 1);
       const Vec3 xi = p_.x[i];
       const double ri = p_.radius[i];
       const int cx = cell_coord(xi, 0), cy = cell_coord(xi, 1), cz = cell_coord(xi, 2);
@@ -353,12 +482,14 @@ void Simulation::rebuild_neighbours() {
             }
             if (!ok) continue;
             const std::size_t c = (static_cast<std::size_t>(c3[2]) * nc[1] + c3[1]) * nc[0] + c3[0];
-            if (std::find(cells.begin(), cells.begin() + nstencil, c) == cells.begin() + nstencil)
-              cells[nstencil++] = c;
+            // (a periodic direction of one or two cells maps several offsets onto one cell)
+            if (!wraps_onto_itself ||
+                std::find(cells.begin(), cells.begin() + nstencil, c) == cells.begin() + nstencil)
+              cells[static_cast<std::size_t>(nstencil++)] = c;
           }
       mine.clear();
       for (int s = 0; s < nstencil; ++s) {
-        const std::size_t c = cells[s];
+        const std::size_t c = cells[static_cast<std::size_t>(s)];
         for (std::uint32_t q = cell_start_[c]; q < cell_start_[c + 1]; ++q) {
           const std::uint32_t j = cell_particles_[q];
           if (j <= i) continue;
@@ -369,22 +500,30 @@ void Simulation::rebuild_neighbours() {
         }
       }
       std::sort(mine.begin(), mine.end());
-      count[i + 1] = static_cast<std::uint32_t>(mine.size());
+      count_[i + 1] = static_cast<std::uint32_t>(mine.size());
       out.insert(out.end(), mine.begin(), mine.end());
     }
+    thread_first_[static_cast<std::size_t>(tid)] = first;
+    thread_last_[static_cast<std::size_t>(tid)] = last;
   }
-  NeighbourList nl;
-  nl.offset.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) nl.offset[i + 1] = nl.offset[i] + count[i + 1];
+  NeighbourList& nl = spare_list_;  // the list before last: its storage is reused
+  nl.offset.resize(n + 1);
+  nl.offset[0] = 0;
+  for (std::size_t i = 0; i < n; ++i) nl.offset[i + 1] = nl.offset[i] + count_[i + 1];
   nl.partner.resize(nl.offset[n]);
-  for (int t = 0; t < nthreads; ++t)
-    if (first[t] < last[t]) std::copy(buf[t].begin(), buf[t].end(), nl.partner.begin() + nl.offset[first[t]]);
   nl.history.assign(nl.partner.size(), ContactHistory{});
+#pragma omp parallel for schedule(static, 1) if (par)
+  for (int t = 0; t < nthreads; ++t) {
+    const auto ts = static_cast<std::size_t>(t);
+    if (thread_first_[ts] < thread_last_[ts])
+      std::copy(thread_pairs_[ts].begin(), thread_pairs_[ts].end(),
+                nl.partner.begin() + nl.offset[thread_first_[ts]]);
+  }
 
   // Carry the contact history over: both lists are sorted by partner within each particle.
   if (nl_.offset.size() == n + 1) {
-#pragma omp parallel for schedule(static) if (static_cast <long>(n) > parallel_threshold)
-    for (long il = 0; il < static_cast<long>(n); ++il) {
+#pragma omp parallel for schedule(static) if (par)
+    for (long il = 0; il < nl_count; ++il) {
       const std::size_t i = static_cast<std::size_t>(il);
       std::uint32_t a = nl_.offset[i], ae = nl_.offset[i + 1];
       for (std::uint32_t b = nl.offset[i]; b < nl.offset[i + 1] && a < ae; ++b) {
@@ -398,24 +537,92 @@ void Simulation::rebuild_neighbours() {
   for (std::uint32_t j : nl.partner) ++nl.rev_offset[j + 1];
   for (std::size_t i = 0; i < n; ++i) nl.rev_offset[i + 1] += nl.rev_offset[i];
   nl.rev_pair.resize(nl.partner.size());
-  {
-    std::vector<std::uint32_t> fill(nl.rev_offset.begin(), nl.rev_offset.end() - 1);
-    for (std::uint32_t q = 0; q < nl.partner.size(); ++q) nl.rev_pair[fill[nl.partner[q]]++] = q;
-  }
-  nl_ = std::move(nl);
+  fill_.assign(nl.rev_offset.begin(), nl.rev_offset.end() - 1);
+  for (std::uint32_t q = 0; q < nl.partner.size(); ++q) nl.rev_pair[fill_[nl.partner[q]]++] = q;
+  // The old list becomes the spare: no reallocation while the size is steady.
+  std::swap(nl_, spare_list_);
   pair_result_.resize(nl_.pairs());
   x_at_build_ = p_.x;
+  refresh_wall_reach();
+  build_wall_candidates(true);
   max_disp2_ = 0;
   stale_ = false;
   ++builds_;
 }
 
+void Simulation::refresh_wall_reach() {
+  const std::size_t nw = walls_.size();
+  wall_reach_.assign(nw, 0.0);
+  for (std::size_t k = 0; k < nw; ++k)
+    for (int m = 0; m < materials_.size(); ++m)
+      wall_reach_[k] = std::max(wall_reach_[k], contact_reach(settings_.contact, max_radius_,
+                                                              materials_.pair(m, walls_[k].material)));
+}
+
+const std::vector<long>& Simulation::thread_ranges(int nt) {
+  const long n = static_cast<long>(p_.size());
+  if (ranges_threads_ == nt && ranges_builds_ == builds_ &&
+      ranges_.size() == static_cast<std::size_t>(nt) + 1 && ranges_.back() == n)
+    return ranges_;
+  // Work of a block of particles: 3 per particle (integration, the transposed pairs), 5 per
+  // candidate wall, 1 per listed pair and 4 more per touching pair (the contact law); from the list
+  // of the last build.
+  const bool have_list = nl_.offset.size() == p_.size() + 1 && nl_.history.size() == nl_.partner.size();
+  const long nblock = (n + wall_block - 1) / wall_block;
+  std::vector<double> cum(static_cast<std::size_t>(nblock) + 1, 0.0);
+  for (long b = 0; b < nblock; ++b) {
+    const long i0 = b * wall_block, i1 = std::min(n, i0 + wall_block);
+    double wk = 3.0 * static_cast<double>(i1 - i0);
+    if (wall_mask_.size() == p_.size())  // candidate walls: ~ a touching pair each
+      for (long i = i0; i < i1; ++i) wk += 5.0 * std::popcount(wall_mask_[static_cast<std::size_t>(i)]);
+    if (have_list)
+      for (std::uint32_t q = nl_.offset[static_cast<std::size_t>(i0)];
+           q < nl_.offset[static_cast<std::size_t>(i1)]; ++q)
+        wk += nl_.history[q].touching ? 5.0 : 1.0;
+    cum[static_cast<std::size_t>(b) + 1] = cum[static_cast<std::size_t>(b)] + wk;
+  }
+  ranges_.assign(static_cast<std::size_t>(nt) + 1, n);
+  ranges_[0] = 0;
+  long b = 0;
+  for (int t = 1; t < nt; ++t) {
+    const double target = cum.back() * t / nt;
+    while (b < nblock && cum[static_cast<std::size_t>(b)] < target) ++b;
+    ranges_[static_cast<std::size_t>(t)] =
+        std::max(ranges_[static_cast<std::size_t>(t) - 1], std::min(n, b * wall_block));
+  }
+  ranges_threads_ = nt;
+  ranges_builds_ = builds_;
+  return ranges_;
+}
+
 void Simulation::pair_forces() {
+  // One pass over the particles: for i, gravity, its walls (in wall order) and the pairs it owns
+  // (in list order) are summed at once; of each pair only the part of the partner j is stored, for
+  // the reduction. The summation order per particle is that of the two-pass form (gravity, walls,
+  // own pairs, then the transposed pairs), fixed by the list, so the result does not depend on the
+  // number of threads.
   const ContactModel& model = settings_.contact;
   const bool any_periodic =
       settings_.domain.periodic[0] || settings_.domain.periodic[1] || settings_.domain.periodic[2];
+  const std::size_t nw = walls_.size();
+  refresh_wall_reach();
+  // walls changed since the masks were made are checked for every particle
+  std::uint64_t always = always_walls_;
+  if (wall_at_build_.size() != nw || wall_mask_.size() != p_.size()) {
+    always = ~std::uint64_t{0};
+  } else {
+    for (std::size_t k = 0; k < nw && k < 64; ++k) {
+      const WallAtBuild& b = wall_at_build_[k];
+      const Wall& w = walls_[k];
+      if (!(w.type == Wall::Type::plane && same(b.point, w.point) && same(b.normal, w.normal) &&
+            same(b.velocity, w.velocity) && wall_reach_[k] <= b.reach))
+        always |= std::uint64_t{1} << k;
+    }
+  }
+  const long n = static_cast<long>(p_.size());
+  const long nblock = (n + wall_block - 1) / wall_block;
+  wall_part_.assign(static_cast<std::size_t>(nblock) * nw, Vec3{});
   dispatch_contact(model, [&]<NormalKind N, RollingKind R, CohesionKind C>() {
-    const long n = static_cast<long>(p_.size());
     const Vec3* x = p_.x.data();
     const Vec3* v = p_.v.data();
     const Vec3* w = p_.w.data();
@@ -423,125 +630,160 @@ void Simulation::pair_forces() {
     const double* mass = p_.mass.data();
     const double* inr = p_.inertia.data();
     const int* mat = p_.material.data();
+    Vec3* fo = p_.f.data();
+    Vec3* to = p_.t.data();
     const std::uint32_t* off = nl_.offset.data();
     const std::uint32_t* partner = nl_.partner.data();
     ContactHistory* hist = nl_.history.data();
+    ContactHistory* whist = wall_history_.data();
+    const std::uint64_t* wmask = wall_mask_.data();
+    const bool all_walls = always == ~std::uint64_t{0};
     PairResult* pr = pair_result_.data();
+    Vec3* wpart = wall_part_.data();
     const PairCoefficients* tab = materials_.table().data();
     const int stride = materials_.stride();
+    const Vec3 g = settings_.gravity;
     const double dt = dt_;
-#pragma omp parallel for schedule(dynamic, 128) if (n > parallel_threshold)
-    for (long i = 0; i < n; ++i) {
-      const Vec3 xi = x[i], vi = v[i], wi = w[i];
-      const double ri = rad[i], mi = mass[i], Ii = inr[i];
-      const PairCoefficients* row = tab + mat[i] * stride;
-      for (std::uint32_t q = off[i]; q < off[i + 1]; ++q) {
-        const std::uint32_t j = partner[q];
-        Vec3 d = xi - x[j];
-        if (any_periodic) d = min_image(d);
-        const double r2 = norm2(d);
-        const double rj = rad[j];
-        const double rs = ri + rj;
-        ContactHistory& h = hist[q];
-        if (r2 >= rs * rs && !h.touching) {
-          pr[q] = PairResult{};
-          continue;
+    // locals of the parallel region (firstprivate below): not reloaded through the shared frame
+    // after every store to the pair and history arrays
+    const bool periodic = any_periodic;
+    const std::size_t nwall = nw;
+    const long np = n;
+    const std::uint64_t always_on = always;
+    const Wall* wl = walls_.data();
+    const Vec3* wpt = wall_point_.data();
+    const double* wreach = wall_reach_.data();
+    const int nt = n > parallel_threshold ? omp_get_max_threads() : 1;
+    const long* rg = thread_ranges(nt).data();
+#pragma omp parallel num_threads(nt) if (nt > 1)                                                        \
+    firstprivate(x, v, w, rad, mass, inr, mat, fo, to, off, partner, hist, whist, wmask, all_walls, pr, \
+                 wpart, tab, stride, g, dt, periodic, nwall, np, always_on, wl, wpt, wreach, rg, nt)
+    for (int th = omp_get_thread_num(); th < nt; th += omp_get_num_threads())
+      for (long b = rg[th] / wall_block; b < (rg[th + 1] + wall_block - 1) / wall_block; ++b) {
+        Vec3* part = wpart + static_cast<std::size_t>(b) * nwall;
+        const long iend = std::min(np, (b + 1) * wall_block);
+        for (long il = b * wall_block; il < iend; ++il) {
+          const std::size_t i = static_cast<std::size_t>(il);
+          const Vec3 xi = x[i], vi = v[i], wi = w[i];
+          const double ri = rad[i], mi = mass[i], Ii = inr[i];
+          const PairCoefficients* row = tab + mat[i] * stride;
+          Vec3 F = g * mi, T;
+          // walls, in wall order
+          std::uint64_t todo = all_walls ? 0 : (wmask[i] | always_on);
+          for (std::size_t k = 0; all_walls ? k < nwall : todo != 0; ++k) {
+            if (!all_walls) {
+              k = static_cast<std::size_t>(std::countr_zero(todo));
+              todo &= todo - 1;
+              if (k >= nwall) break;
+            }
+            ContactHistory& h = whist[i * nwall + k];
+            const Wall& wall = wl[k];
+            Vec3 nrm;
+            double delta;
+            if (!wall_overlap(wall, wpt[k], xi, ri, h.touching ? wreach[k] : 0.0, nrm, delta)) {
+              if (h.touching) h = ContactHistory{};  // (untouched histories are already clear: no store)
+              continue;
+            }
+            ContactInput in;
+            in.n = nrm;
+            in.delta = delta;
+            const double a = ri - delta;  // lever arm to the wall surface
+            in.v_rel = vi + cross(wi, nrm * (-a)) - wall.velocity;
+            in.w_rel = wi;
+            in.r_star = ri;
+            in.m_star = mi;
+            in.i_star = Ii;
+            in.i_roll = Ii + mi * ri * ri;
+            in.r_min = ri;
+            ContactOutput o;
+            if (!contact_force<N, R, C>(model, row[wall.material], in, h, dt, o)) continue;
+            F += o.force;
+            T += cross(nrm, o.f_tangential) * (-a) + o.rolling_torque;
+            part[k] -= o.force;
+          }
+          // the pairs i owns, in list order
+          for (std::uint32_t q = off[i]; q < off[i + 1]; ++q) {
+            const std::uint32_t j = partner[q];
+            Vec3 d = xi - x[j];
+            if (periodic) d = min_image(d);
+            const double r2 = norm2(d);
+            const double rj = rad[j];
+            const double rs = ri + rj;
+            ContactHistory& h = hist[q];
+            if (r2 >= rs * rs && !h.touching) {
+              pr[q] = PairResult{};
+              continue;
+            }
+            const double dist = std::sqrt(r2);
+            ContactInput in;
+            in.delta = rs - dist;
+            in.n = d * (1.0 / dist);
+            const double ai = ri - 0.5 * in.delta, aj = rj - 0.5 * in.delta;
+            in.v_rel = (vi + cross(wi, in.n * (-ai))) - (v[j] + cross(w[j], in.n * aj));
+            in.w_rel = wi - w[j];
+            in.r_star = ri * rj / rs;
+            const double mj = mass[j], Ij = inr[j];
+            in.m_star = mi * mj / (mi + mj);
+            in.i_star = Ii * Ij / (Ii + Ij);
+            const double Ir_i = Ii + mi * ri * ri, Ir_j = Ij + mj * rj * rj;
+            in.i_roll = Ir_i * Ir_j / (Ir_i + Ir_j);
+            in.r_min = std::min(ri, rj);
+            ContactOutput o;
+            if (!contact_force<N, R, C>(model, row[mat[j]], in, h, dt, o)) {
+              pr[q] = PairResult{};
+              continue;
+            }
+            const Vec3 c = cross(in.n, o.f_tangential);
+            F += o.force;
+            T += c * (-ai) + o.rolling_torque;
+            pr[q] = PairResult{o.force, c * (-aj) - o.rolling_torque};
+          }
+          fo[i] = F;
+          to[i] = T;
         }
-        const double dist = std::sqrt(r2);
-        ContactInput in;
-        in.delta = rs - dist;
-        in.n = d * (1.0 / dist);
-        const double ai = ri - 0.5 * in.delta, aj = rj - 0.5 * in.delta;
-        in.v_rel = (vi + cross(wi, in.n * (-ai))) - (v[j] + cross(w[j], in.n * aj));
-        in.w_rel = wi - w[j];
-        in.r_star = ri * rj / rs;
-        const double mj = mass[j], Ij = inr[j];
-        in.m_star = mi * mj / (mi + mj);
-        in.i_star = Ii * Ij / (Ii + Ij);
-        const double Ir_i = Ii + mi * ri * ri, Ir_j = Ij + mj * rj * rj;
-        in.i_roll = Ir_i * Ir_j / (Ir_i + Ir_j);
-        in.r_min = std::min(ri, rj);
-        ContactOutput o;
-        if (!contact_force<N, R, C>(model, row[mat[j]], in, h, dt, o)) {
-          pr[q] = PairResult{};
-          continue;
-        }
-        const Vec3 c = cross(in.n, o.f_tangential);
-        pr[q] = PairResult{o.force, c * (-ai) + o.rolling_torque, c * (-aj) - o.rolling_torque};
       }
-    }
   });
 }
 
-void Simulation::wall_forces_and_reduce() {
-  const ContactModel& model = settings_.contact;
-  const std::size_t nw = walls_.size();
-  const int nthreads = omp_get_max_threads();
-  std::vector<Vec3> wall_part(static_cast<std::size_t>(nthreads) * nw);
-  std::vector<double> wall_reach(nw, 0.0);
-  for (std::size_t k = 0; k < nw; ++k)
-    for (int m = 0; m < materials_.size(); ++m)
-      wall_reach[k] =
-          std::max(wall_reach[k], contact_reach(model, max_radius_, materials_.pair(m, walls_[k].material)));
-  dispatch_contact(model, [&]<NormalKind N, RollingKind R, CohesionKind C>() {
-    const long n = static_cast<long>(p_.size());
-    const Vec3 g = settings_.gravity;
-    const PairCoefficients* tab = materials_.table().data();
-    const int stride = materials_.stride();
-    const double dt = dt_;
-#pragma omp parallel if (n > parallel_threshold)
-    {
-      Vec3* part = wall_part.data() + static_cast<std::size_t>(omp_get_thread_num()) * nw;
-#pragma omp for schedule(static)
-      for (long il = 0; il < n; ++il) {
-        const std::size_t i = static_cast<std::size_t>(il);
-        const Vec3 xi = p_.x[i], vi = p_.v[i], wi = p_.w[i];
-        const double ri = p_.radius[i], mi = p_.mass[i];
-        Vec3 F = g * mi, T;
-        for (std::size_t k = 0; k < nw; ++k) {
-          ContactHistory& h = wall_history_[i * nw + k];
-          const Wall& wall = walls_[k];
-          Vec3 nrm;
-          double delta;
-          if (!wall_overlap(wall, wall_point_[k], xi, ri, h.touching ? wall_reach[k] : 0.0, nrm, delta)) {
-            if (h.touching) h = ContactHistory{};  // (untouched histories are already clear: no store)
-            continue;
-          }
-          ContactInput in;
-          in.n = nrm;
-          in.delta = delta;
-          const double a = ri - delta;  // lever arm to the wall surface
-          in.v_rel = vi + cross(wi, nrm * (-a)) - wall.velocity;
-          in.w_rel = wi;
-          in.r_star = ri;
-          in.m_star = mi;
-          in.i_star = p_.inertia[i];
-          in.i_roll = p_.inertia[i] + mi * ri * ri;
-          in.r_min = ri;
-          ContactOutput o;
-          if (!contact_force<N, R, C>(model, tab[p_.material[i] * stride + wall.material], in, h, dt, o))
-            continue;
-          F += o.force;
-          T += cross(nrm, o.f_tangential) * (-a) + o.rolling_torque;
-          part[k] -= o.force;
-        }
-        for (std::uint32_t q = nl_.offset[i]; q < nl_.offset[i + 1]; ++q) {
-          F += pair_result_[q].force;
-          T += pair_result_[q].torque_i;
-        }
-        for (std::uint32_t r = nl_.rev_offset[i]; r < nl_.rev_offset[i + 1]; ++r) {
-          const PairResult& pq = pair_result_[nl_.rev_pair[r]];
-          F -= pq.force;
-          T += pq.torque_j;
-        }
-        p_.f[i] = F;
-        p_.t[i] = T;
+void Simulation::wall_forces_and_reduce(bool and_final_integrate) {
+  // The transposed part: the pairs where i is the second member, in increasing pair order.
+  const long n = static_cast<long>(p_.size());
+  const std::uint32_t* roff = nl_.rev_offset.data();
+  const std::uint32_t* rpair = nl_.rev_pair.data();
+  const PairResult* pr = pair_result_.data();
+  Vec3* fo = p_.f.data();
+  Vec3* to = p_.t.data();
+  const bool kick = and_final_integrate;
+  const double dtf = 0.5 * dt_;
+  Vec3* vel = p_.v.data();
+  Vec3* om = p_.w.data();
+  const double* im = p_.inv_mass.data();
+  const double* ii = p_.inv_inertia.data();
+  const std::uint32_t* fl = p_.flags.data();
+  const int nt = n > parallel_threshold ? omp_get_max_threads() : 1;
+  const long* rg = thread_ranges(nt).data();
+#pragma omp parallel num_threads(nt) if (nt > 1)
+  for (int th = omp_get_thread_num(); th < nt; th += omp_get_num_threads())
+    for (long il = rg[th]; il < rg[th + 1]; ++il) {
+      const std::size_t i = static_cast<std::size_t>(il);
+      Vec3 F = fo[i], T = to[i];
+      for (std::uint32_t r = roff[i]; r < roff[i + 1]; ++r) {
+        const PairResult& pq = pr[rpair[r]];
+        F -= pq.force;
+        T += pq.torque_j;
+      }
+      fo[i] = F;
+      to[i] = T;
+      if (kick && !(fl[i] & fixed_motion)) {  // final_integrate() for particle i
+        vel[i] += F * (dtf * im[i]);
+        om[i] += T * (dtf * ii[i]);
       }
     }
-  });
+  const std::size_t nw = walls_.size();
+  const std::size_t nblock = nw ? wall_part_.size() / nw : 0;
   for (std::size_t k = 0; k < nw; ++k) {
     Vec3 s;
-    for (int t = 0; t < nthreads; ++t) s += wall_part[static_cast<std::size_t>(t) * nw + k];
+    for (std::size_t b = 0; b < nblock; ++b) s += wall_part_[b * nw + k];
     walls_[k].force = s;
   }
 }

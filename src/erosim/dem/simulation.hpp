@@ -4,8 +4,10 @@
 // The step is a fixed skeleton of timed phases (LAMMPS src/verlet.cpp, shared/STYLE.md):
 //   initial_integrate();          // v += dt/2 F/m, x += dt v, w += dt/2 T/I; walls move
 //   if (neighbours_stale()) rebuild_neighbours();   // linked cells + Verlet skin
-//   pair_forces();                // each pair once, into per-pair storage
-//   wall_forces_and_reduce();     // per particle: gravity + walls + its pairs in a fixed order
+//   pair_forces();                // per particle i: gravity + walls + the pairs it owns (j > i),
+//                                 // summed in list order; each pair's part for j into per-pair storage
+//   wall_forces_and_reduce();     // per particle: + the parts of the pairs where it is j, in pair order
+//                                 // (and, without a post_force hook, the final half-kick right away)
 //   post_force();                 // hook for coupling (CFD-DEM interphase forces)
 //   final_integrate();            // v += dt/2 F/m, w += dt/2 T/I
 // Pair forces are computed into per-pair slots and summed per particle in list order, so results
@@ -39,8 +41,20 @@ struct Settings {
   bool allow_large_time_step = false;
   double skin = 0;  ///< Verlet skin (m); 0: half the smallest radius
   Domain domain;
+  /// Spatial sort (LAMMPS atom_modify sort): every this many neighbour-list builds the particles
+  /// are reordered by linked cell, so that neighbours are near in memory; 0: never. The particle
+  /// ids stay; indices change. Systems smaller than `sort_min_particles` are never sorted (they
+  /// fit in cache, and small runs keep their input order).
+  int sort_interval = 10;
+  std::size_t sort_min_particles = 1024;
+  /// Sort also while a post_force hook is installed. Off by default: a hook (CFD-DEM coupling)
+  /// may hold per-particle data by index across steps; one that re-maps it when
+  /// Simulation::particle_sorts() changes can turn this on.
+  bool sort_with_post_force = false;
 };
 
+/// Timed phases: pair = the pair loop with gravity and walls (pair_forces()), wall_reduce = the
+/// reduction of the transposed pairs (wall_forces_and_reduce()).
 enum class Phase : int { integrate = 0, neighbour, pair, wall_reduce, post_force, count };
 const char* phase_name(Phase p);
 
@@ -98,15 +112,21 @@ class Simulation {
   double time_step() const { return dt_; }
   std::int64_t steps() const { return steps_; }
   std::int64_t neighbour_builds() const { return builds_; }
+  /// Spatial sorts done so far: each one permuted the particle indices (ids are kept). Callers that
+  /// keep per-particle data across steps by index must re-map it (through `particles().id`)
+  /// whenever this changes.
+  std::int64_t particle_sorts() const { return sorts_; }
   std::size_t removed_particles() const { return removed_; }
   const std::array<double, static_cast<int>(Phase::count)>& phase_seconds() const { return timers_; }
+  void reset_phase_seconds() { timers_ = {}; }
 
   ContactStatistics contact_statistics() const;
   /// Particle-particle contacts of each particle.
   std::vector<int> contact_counts() const;
   const NeighbourList& neighbours() const { return nl_; }
 
-  /// Called after the contact forces, before the final half-kick (coupling forces go here).
+  /// Called after the contact forces, before the final half-kick (coupling forces go here). While
+  /// it is set the particles are not sorted unless Settings::sort_with_post_force.
   std::function<void(Simulation&)> post_force;
 
   /// The whole dynamic state as bytes: particles (with the last forces), time, step count, the
@@ -126,8 +146,12 @@ class Simulation {
   void initial_integrate();
   bool neighbours_stale() const;
   void rebuild_neighbours();
+  void sort_particles(const std::vector<std::uint32_t>& cell_of);
+  void build_wall_candidates(bool at_build);
+  void refresh_wall_reach();
+  const std::vector<long>& thread_ranges(int nt);
   void pair_forces();
-  void wall_forces_and_reduce();
+  void wall_forces_and_reduce(bool and_final_integrate = false);
   void final_integrate();
   void remove_escaped();
   Vec3 min_image(Vec3 d) const;
@@ -139,15 +163,40 @@ class Simulation {
   std::vector<Vec3> wall_point_;              ///< current reference point of each wall
   std::vector<ContactHistory> wall_history_;  ///< [particle * walls + wall]
 
-  NeighbourList nl_;
-  /// Per-pair result of the pair phase, read back by the per-particle reduction (one record, so
-  /// the scattered reads of the transpose touch one or two cache lines per pair).
+  NeighbourList nl_, spare_list_;
+  /// Per-pair part of the second member j, read back by the reduction through the transpose (the
+  /// owner's part is summed in the pair loop itself): the force on i (j gets minus it) and j's torque.
   struct PairResult {
-    Vec3 force, torque_i, torque_j;
+    Vec3 force, torque_j;
   };
   std::vector<PairResult> pair_result_;
   std::vector<Vec3> x_at_build_;
-  std::vector<std::uint32_t> cell_start_, cell_particles_;
+  /// Static plane walls within reach + skin of each particle at the last build (bit k: wall k < 64);
+  /// the other walls (moving, cylinders, meshes) are in always_walls_ and checked every step.
+  std::vector<std::uint64_t> wall_mask_;
+  std::uint64_t always_walls_ = ~std::uint64_t{0};
+  /// The candidate walls as they were when the masks were made: a wall changed since (moved,
+  /// turned, given a velocity, a larger cohesive reach) is checked for every particle again.
+  struct WallAtBuild {
+    Vec3 point, normal, velocity;
+    double reach = 0;
+  };
+  std::vector<WallAtBuild> wall_at_build_;
+  std::vector<double> wall_reach_;
+  /// Wall forces summed per fixed block of particles, then over blocks in order (thread-count
+  /// independent).
+  std::vector<Vec3> wall_part_;
+  // rebuild buffers, kept between rebuilds
+  std::vector<std::uint32_t> cell_start_, cell_particles_, cell_of_, count_, fill_;
+  std::vector<std::vector<std::uint32_t>> thread_pairs_;
+  std::vector<std::size_t> thread_first_, thread_last_;
+  std::int64_t sorts_ = 0;
+  /// Particle ranges of the threads, the same in every loop of the step (each thread keeps its
+  /// particles and pairs in its own cache), cut at block boundaries with equal work (pairs +
+  /// particles). Remade after each build or a change of the thread count.
+  std::vector<long> ranges_;
+  int ranges_threads_ = 0;
+  std::int64_t ranges_builds_ = -1;
   double skin_ = 0, reach_ = 0, max_radius_ = 0;
   double dt_ = 0, time_ = 0;
   std::int64_t steps_ = 0, builds_ = 0;

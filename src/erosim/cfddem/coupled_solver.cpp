@@ -1,0 +1,288 @@
+#include "erosim/cfddem/coupled_solver.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "erosim/cfd/operators.hpp"
+#include "erosim/core/error.hpp"
+#include "erosim/core/log.hpp"
+#include "erosim/dem/particles.hpp"
+
+namespace erosim::cfddem {
+
+namespace {
+
+/// Runs `f` and adds its wall time to timers[phase].
+template <class F>
+void timed(CouplingTimers& timers, CouplingPhase phase, F&& f) {
+  const core::Stopwatch clock;
+  f();
+  timers[phase] += clock.seconds();
+}
+
+double largest_diameter(const dem::Particles& p) {
+  double d = 0;
+  for (double r : p.radius) d = std::max(d, 2 * r);
+  return d;
+}
+
+}  // namespace
+
+CoupledSolver::CoupledSolver(const mesh::Mesh& mesh, cfd::IncompressibleFlow& flow, dem::Simulation& sim,
+                             CoupledSettings settings)
+    : mesh_(&mesh),
+      flow_(&flow),
+      sim_(&sim),
+      s_(std::move(settings)),
+      forces_(s_.drag, s_.forces, s_.force_options, s_.fluid, s_.key),
+      locator_(mesh),
+      eps_(flow.fv(), "alpha", 1.0) {
+  substeps_ = coupling_substeps(s_.fluid_time_step, sim.time_step(), s_.key);
+  if (sim.particles().size() > 0)
+    check_resolution(mesh, largest_diameter(sim.particles()), s_.void_fraction, s_.key);
+  for (const auto& f : s_.forces) need_curl_ = need_curl_ || f == "saffman_lift" || f == "magnus_lift";
+  const auto nc = static_cast<std::size_t>(mesh.n_cells());
+  source_.implicit_coefficient.assign(nc, 0.0);
+  source_.explicit_part.assign(nc, Vec3{});
+  flow.momentum_sp.assign(nc, 0.0);
+  flow.momentum_su.assign(nc, Vec3{});
+  for (const auto& patch : s_.clear_fluid_patches) eps_.set_fixed(patch, 1.0);
+  update_weights_and_eps(false);
+  flow.alpha = &eps_;
+
+  // The DEM side of the coupling: every DEM substep adds the fluid force of each grain, the drag
+  // semi-implicit in the engine's final half-kick (coupling.hpp, half_implicit_drag).
+  sim.post_force = [this](dem::Simulation& sm) {
+    auto& p = sm.particles();
+    const double dt = sm.time_step();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const auto id = p.id[i];
+      if (id < 0 || id >= static_cast<std::int64_t>(slot_of_id_.size())) continue;  // inserted since
+      const std::int64_t k = slot_of_id_[static_cast<std::size_t>(id)];
+      if (k < 0) continue;
+      const auto ks = static_cast<std::size_t>(k);
+      Vec3 drag;
+      if (p.flags[i] & dem::fixed_motion)
+        drag = beta_[ks] * (u_f_[ks] - p.v[i]);
+      else
+        drag = half_implicit_drag(beta_[ks], u_f_[ks], p.v[i], p.f[i] + frozen_[ks], p.inv_mass[i], dt);
+      p.f[i] += frozen_[ks] + drag;
+      drag_sum_[ks] += drag;
+    }
+  };
+}
+
+CoupledSolver::~CoupledSolver() {
+  sim_->post_force = nullptr;
+  if (flow_->alpha == &eps_) flow_->alpha = nullptr;
+}
+
+void CoupledSolver::step() {
+  timed(timers_, CouplingPhase::fluid, [&] { phase_fluid(); });
+  timed(timers_, CouplingPhase::forces, [&] { phase_forces(); });
+  timed(timers_, CouplingPhase::dem, [&] { phase_dem(); });
+  timed(timers_, CouplingPhase::void_fraction, [&] { phase_void_fraction(); });
+  timed(timers_, CouplingPhase::source, [&] { phase_source(); });
+  ++steps_;
+}
+
+// [fluid] PIMPLE step with eps and the particles' source of the last coupling (kinematic: / rho_f).
+void CoupledSolver::phase_fluid() {
+  const double rho = s_.fluid.density;
+  for (label c = 0; c < mesh_->n_cells(); ++c) {
+    flow_->momentum_sp[c] = source_.implicit_coefficient[c] / rho;
+    flow_->momentum_su[c] = source_.explicit_part[c] / rho;
+    // A pressure with the hydrostatic part: the fluid's own weight eps rho_f g per mixture volume.
+    if (s_.fluid.pressure_includes_hydrostatic) flow_->momentum_su[c] += eps_.cells[c] * s_.fluid.gravity;
+  }
+  u_prev_cells_ = flow_->U.cells;
+  cfd::PimpleControls c = s_.pimple;
+  c.dt = s_.fluid_time_step;
+  c.adjust_time_step = false;
+  flow_->step(c);
+  check_divergence();
+}
+
+// [forces] fluid state at the particles (the void-fraction weights of the current positions) and
+// the drag coefficient and the other forces of each grain.
+void CoupledSolver::phase_forces() {
+  const auto& p = sim_->particles();
+  const std::size_t n = p.size();
+  const double rho = s_.fluid.density;
+  flow_->p.correct_boundary();
+  std::vector<Vec3> grad_p = cfd::fvc::grad(flow_->p);
+  for (auto& g : grad_p) g = rho * g;  // kinematic -> Pa/m
+  std::vector<Vec3> curl;
+  if (need_curl_) {
+    const auto g = cfd::fvc::grad(flow_->U);  // g[component][cell] = grad of that component
+    curl.resize(grad_p.size());
+    for (std::size_t c = 0; c < curl.size(); ++c)
+      curl[c] = {g[2][c].y - g[1][c].z, g[0][c].z - g[2][c].x, g[1][c].x - g[0][c].y};
+  }
+  std::vector<Vec3> dudt(flow_->U.cells.size());
+  for (std::size_t c = 0; c < dudt.size(); ++c)
+    dudt[c] = (flow_->U.cells[c] - u_prev_cells_[c]) / s_.fluid_time_step;
+
+  const auto how = s_.interpolation;
+  u_f_ = interpolate(w_, s_.velocity_from_flux ? velocity_from_flux() : flow_->U.cells, how);
+  const auto gp = interpolate(w_, grad_p, how);
+  const auto eps_p = interpolate(w_, eps_.cells, how, 1.0);
+  const auto acc_f = interpolate(w_, dudt, how);
+  const auto curl_p = need_curl_ ? interpolate(w_, curl, how) : std::vector<Vec3>(n);
+
+  std::int64_t max_id = -1;
+  for (auto id : p.id) max_id = std::max(max_id, id);
+  slot_of_id_.assign(static_cast<std::size_t>(max_id + 1), -1);
+  if (v_prev_.size() < slot_of_id_.size()) v_prev_.resize(slot_of_id_.size(), Vec3{});
+  std::vector<ParticleFluidState> states(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto id = static_cast<std::size_t>(p.id[i]);
+    slot_of_id_[id] = static_cast<std::int64_t>(i);
+    auto& st = states[i];
+    st.diameter = 2 * p.radius[i];
+    st.velocity = p.v[i];
+    st.angular_velocity = p.w[i];
+    st.acceleration = steps_ > 0 ? (p.v[i] - v_prev_[id]) / s_.fluid_time_step : Vec3{};
+    st.fluid_velocity = u_f_[i];
+    st.pressure_gradient = gp[i];
+    st.fluid_vorticity = curl_p[i];
+    st.fluid_acceleration = acc_f[i];
+    st.void_fraction = eps_p[i];
+    v_prev_[id] = p.v[i];
+  }
+  forces_.evaluate(states, forces_out_);
+  beta_ = forces_out_.beta;
+  frozen_.assign(n, Vec3{});
+  returned_other_.assign(n, Vec3{});
+  drag_sum_.assign(n, Vec3{});
+  for (std::size_t i = 0; i < n; ++i) {
+    if (w_.home[i] < 0) {  // centre outside the fluid mesh: no fluid force at all
+      beta_[i] = 0;
+      continue;
+    }
+    const Vec3 drag = beta_[i] * (u_f_[i] - p.v[i]);
+    frozen_[i] = forces_out_.on_particle[i] - drag;
+    returned_other_[i] = forces_out_.to_fluid[i] - drag;
+  }
+}
+
+// [dem] N substeps; post_force (constructor) adds the fluid forces.
+void CoupledSolver::phase_dem() {
+  sim_->run(substeps_);
+}
+
+// [void_fraction] the weights at the new positions, eps relaxed (eq. 2-39) and limited.
+void CoupledSolver::phase_void_fraction() {
+  update_weights_and_eps(true);
+}
+
+void CoupledSolver::update_weights_and_eps(bool relax) {
+  const auto& p = sim_->particles();
+  w_ = coupling_weights(locator_, p.x, p.radius, s_.void_fraction);
+  const auto eps_new = cfddem::void_fraction(*mesh_, solid_volume(*mesh_, w_, p.radius));
+  if (relax)
+    relax_void_fraction(eps_.cells, eps_new, s_.relaxation);
+  else
+    eps_.cells = eps_new;
+  limits_ = limit_void_fraction(*mesh_, eps_.cells, s_.limits, fmt::format("t = {:.6g} s", flow_->time));
+  eps_.correct_boundary();
+}
+
+// [source] what the particles received from the fluid, averaged over the substeps (eq. 2-41),
+// back to the fluid: K_c, E_c with the current weights (they sum to one per grain, so the total is
+// exact whichever positions they are taken at).
+void CoupledSolver::phase_source() {
+  const auto& p = sim_->particles();
+  const std::size_t n = p.size();
+  std::vector<double> beta(n, 0.0);
+  std::vector<Vec3> to_fluid(n);
+  exchange_ = {};
+  const double inv_n = 1.0 / substeps_;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto id = static_cast<std::size_t>(p.id[i]);
+    if (id >= slot_of_id_.size() || slot_of_id_[id] < 0) continue;
+    const auto k = static_cast<std::size_t>(slot_of_id_[id]);
+    if (w_.home[i] < 0) continue;  // left the fluid mesh during the substeps
+    beta[i] = beta_[k];
+    const Vec3 drag = inv_n * drag_sum_[k];
+    to_fluid[i] = drag + returned_other_[k];
+    exchange_.to_fluid_from_particles += to_fluid[i];
+    exchange_.drag_on_particles += drag;
+    exchange_.other_on_particles += frozen_[k];
+  }
+  source_ = momentum_source(*mesh_, w_, beta, to_fluid, flow_->U.cells);
+  exchange_.fluid_source = total_source(*mesh_, source_, flow_->U.cells);
+}
+
+std::vector<Vec3> CoupledSolver::velocity_from_flux() const {
+  const mesh::Mesh& m = *mesh_;
+  const auto nc = static_cast<std::size_t>(m.n_cells());
+  std::vector<std::array<double, 6>> a(nc, std::array<double, 6>{});  // symmetric xx yy zz xy xz yz
+  std::vector<Vec3> b(nc);
+  auto add = [&](label c, const Vec3& S, double phi) {
+    const double mag = core::norm(S);
+    if (mag <= 0) return;
+    auto& t = a[static_cast<std::size_t>(c)];
+    t[0] += S.x * S.x / mag, t[1] += S.y * S.y / mag, t[2] += S.z * S.z / mag;
+    t[3] += S.x * S.y / mag, t[4] += S.x * S.z / mag, t[5] += S.y * S.z / mag;
+    b[static_cast<std::size_t>(c)] += (phi / mag) * S;
+  };
+  // S_f phi_f is the same seen from both sides (both change sign), as is S_f S_f^T.
+  for (label f = 0; f < m.n_faces(); ++f) {
+    add(m.owner()[f], m.face_areas()[f], flow_->phi[f]);
+    if (f < m.n_internal_faces()) add(m.neighbour()[f], m.face_areas()[f], flow_->phi[f]);
+  }
+  std::vector<Vec3> u(nc);
+  for (std::size_t c = 0; c < nc; ++c) {
+    const auto& t = a[c];
+    const double xx = t[0], yy = t[1], zz = t[2], xy = t[3], xz = t[4], yz = t[5];
+    const double det = xx * (yy * zz - yz * yz) - xy * (xy * zz - yz * xz) + xz * (xy * yz - yy * xz);
+    if (!(std::abs(det) > 0)) {
+      u[c] = flow_->U.cells[c];
+      continue;
+    }
+    // inverse of the symmetric 3x3 by cofactors
+    const double i00 = (yy * zz - yz * yz) / det, i01 = (xz * yz - xy * zz) / det,
+                 i02 = (xy * yz - xz * yy) / det;
+    const double i11 = (xx * zz - xz * xz) / det, i12 = (xy * xz - xx * yz) / det,
+                 i22 = (xx * yy - xy * xy) / det;
+    const Vec3& r = b[c];
+    const Vec3 sup{i00 * r.x + i01 * r.y + i02 * r.z, i01 * r.x + i11 * r.y + i12 * r.z,
+                   i02 * r.x + i12 * r.y + i22 * r.z};
+    u[c] = sup / eps_.cells[c];  // phi is the superficial flux: interstitial = superficial / eps
+    // 2D meshes: keep the solver's value in the direction that is not solved
+    for (int k = 0; k < 3; ++k)
+      if (!m.solution_directions()[static_cast<std::size_t>(k)]) u[c][k] = flow_->U.cells[c][k];
+  }
+  return u;
+}
+
+void CoupledSolver::check_divergence() const {
+  const auto& U = flow_->U.cells;
+  const auto& P = flow_->p.cells;
+  for (label c = 0; c < mesh_->n_cells(); ++c) {
+    const double speed = core::norm(U[c]);
+    const bool bad_u = !std::isfinite(speed) || speed > s_.max_fluid_speed;
+    if (bad_u || !std::isfinite(P[c])) {
+      const Vec3 x = mesh_->cell_centres()[c];
+      throw core::NumericalError(fmt::format(
+          "CFD-DEM at t = {:.6g} s: field '{}' diverged in cell {} at ({:.6g}, {:.6g}, {:.6g}) m ({}). "
+          "Likely causes: a fluid step too long for the Courant number, a void fraction jumping between "
+          "steps (lower [void_fraction] relaxation), or cells much smaller than the grains.",
+          flow_->time, bad_u ? "U" : "p", c, x.x, x.y, x.z,
+          bad_u ? fmt::format("|U| = {:.4g} m/s, limit {:.4g} m/s", speed, s_.max_fluid_speed)
+                : std::string("p not finite")));
+    }
+  }
+}
+
+std::vector<double> CoupledSolver::pressure_pa() const {
+  std::vector<double> out(flow_->p.cells);
+  for (double& v : out) v *= s_.fluid.density;
+  return out;
+}
+
+}  // namespace erosim::cfddem

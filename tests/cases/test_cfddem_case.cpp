@@ -1,0 +1,146 @@
+// End-to-end tests of the `cfddem` case type through the erosim executable: the output contract
+// (cfddem_history.csv, VTK of fluid and particles, summary keys), the prescribed pressure history,
+// and the bad input of issue 6 (exit 2 with the key named, no summary.json; a void fraction below
+// the floor exits 3 naming the cells). Tiny columns of tens of grains: well under a second each.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "cli_test_util.hpp"
+#include "erosim/core/json.hpp"
+
+namespace fs = std::filesystem;
+using erosim::test::read_csv_rows;
+using erosim::test::run_erosim;
+using erosim::test::slurp;
+using erosim::test::test_scratch_dir;
+using erosim::test::write_file;
+
+namespace {
+
+struct CaseRun {
+  erosim::test::CliResult cli;
+  fs::path dir, out;
+};
+
+CaseRun run_case(const std::string& body, const std::string& extra_file = {},
+                 const std::string& extra_text = {}) {
+  const fs::path dir = test_scratch_dir("erosim_cfddem_case");
+  if (!extra_file.empty()) write_file(dir / extra_file, extra_text);
+  const fs::path file = write_file(dir / "case.toml", "[case]\ntype = \"cfddem\"\nname = \"t\"\n" + body);
+  const fs::path out = dir / "out";
+  return {run_erosim("run '" + file.string() + "' -o '" + out.string() + "' --threads 1"), dir, out};
+}
+
+const std::string kMaterial = R"(
+[[material]]
+name = "sand"
+density_kg_per_m3 = 2650
+youngs_modulus_pa = 1e6
+)";
+
+std::string tiny(
+    const std::string& times = "end_time_s = 0.01\nfluid_time_step_s = 1e-3\ndem_time_step_s = 2.5e-5\n",
+    const std::string& mesh = "size_m = [0.012, 0.012, 0.024]\ncells = [2, 2, 4]\n",
+    const std::string& inlet = "velocity_m_per_s = 0.03\n",
+    const std::string& particles =
+        "source = \"pack\"\ncount = 40\ndiameter_m = 0.002\nsettle_time_s = 0.03\n",
+    const std::string& extra = {}) {
+  return "[cfddem]\n" + times + "[mesh]\n" + mesh + "[inlet]\n" + inlet + kMaterial + "[particles]\n" +
+         particles + extra;
+}
+
+}  // namespace
+
+TEST(CfdDemCase, WritesTheOutputContract) {
+  const CaseRun r = run_case(tiny());
+  ASSERT_EQ(r.cli.code, 0) << r.cli.err;
+  auto s = erosim::core::Json::parse(slurp(r.out / "summary.json"));
+  for (const char* k : {"pressure_drop_pa", "bed_height_m", "wall_time_s", "phase_wall_time"})
+    EXPECT_TRUE(s.find(k)) << k;
+  // The fluid gets back exactly what the grains got: Newton's third law between the phases, to the
+  // round-off of sums of forces of order of the grains' weight (40 x 1e-4 N).
+  EXPECT_LT(s["max_momentum_imbalance_n"].as_double(), 1e-15);
+  std::string header;
+  const auto rows = read_csv_rows(r.out / "cfddem_history.csv", header);
+  EXPECT_EQ(header.rfind(
+                "time_s,pressure_drop_pa,bed_height_m,mean_particle_velocity_m_per_s,coordination_number", 0),
+            0u)
+      << header;
+  EXPECT_GE(rows.size(), 2u);
+  EXPECT_TRUE(fs::exists(r.out / "vtk" / "fluid_00000.vtu"));
+  EXPECT_TRUE(fs::exists(r.out / "vtk" / "particles_00000.vtp"));
+  EXPECT_NE(slurp(r.out / "log.txt").find("phase profile: fluid"), std::string::npos);
+}
+
+// The prescribed inlet pressure follows the CSV history (linear between its rows): at t = 0.01 s of
+// a 0 -> 100 Pa ramp over 0.02 s it is 50 Pa (closed form).
+TEST(CfdDemCase, PrescribedPressureHistory) {
+  const CaseRun r =
+      run_case(tiny("end_time_s = 0.01\nfluid_time_step_s = 1e-3\ndem_time_step_s = 2.5e-5\n",
+                    "size_m = [0.012, 0.012, 0.024]\ncells = [2, 2, 4]\n", "pressure_history = \"p.csv\"\n"),
+               "p.csv", "time_s,pressure_pa\n0,0\n0.02,100\n");
+  ASSERT_EQ(r.cli.code, 0) << r.cli.err;
+  std::string header;
+  const auto rows = read_csv_rows(r.out / "cfddem_history.csv", header);
+  ASSERT_FALSE(rows.empty());
+  EXPECT_NEAR(rows.back()[0], 0.01, 1e-12);
+  EXPECT_NEAR(rows.back()[5], 50.0, 1e-9);  // inlet_pressure_pa
+}
+
+TEST(CfdDemCase, UnknownDragModelListsTheValidNames) {
+  const CaseRun r = run_case(tiny() + "[coupling]\ndrag = \"ergun\"\n");
+  EXPECT_EQ(r.cli.code, 2);
+  EXPECT_NE(r.cli.err.find("coupling.drag"), std::string::npos) << r.cli.err;
+  EXPECT_NE(r.cli.err.find("di_felice"), std::string::npos) << r.cli.err;
+  EXPECT_FALSE(fs::exists(r.out / "summary.json"));
+}
+
+TEST(CfdDemCase, UnknownForceIsAnInputError) {
+  const CaseRun r = run_case(tiny() + "[coupling]\nforces = [\"pressure_gradient\", \"lift\"]\n");
+  EXPECT_EQ(r.cli.code, 2);
+  EXPECT_NE(r.cli.err.find("saffman_lift"), std::string::npos) << r.cli.err;
+}
+
+TEST(CfdDemCase, DemStepMustDivideTheFluidStep) {
+  const CaseRun r = run_case(tiny("end_time_s = 0.01\nfluid_time_step_s = 1e-3\ndem_time_step_s = 3e-5\n"));
+  EXPECT_EQ(r.cli.code, 2);
+  EXPECT_NE(r.cli.err.find("dem_time_step_s"), std::string::npos) << r.cli.err;
+  EXPECT_FALSE(fs::exists(r.out / "summary.json"));
+}
+
+TEST(CfdDemCase, CellsSmallerThanGrainsNeedTheKernel) {
+  const CaseRun r = run_case(tiny("end_time_s = 0.01\nfluid_time_step_s = 1e-3\ndem_time_step_s = 2.5e-5\n",
+                                  "size_m = [0.012, 0.012, 0.024]\ncells = [12, 12, 24]\n"));
+  EXPECT_EQ(r.cli.code, 2);
+  EXPECT_NE(r.cli.err.find("smoothed"), std::string::npos) << r.cli.err;
+  EXPECT_FALSE(fs::exists(r.out / "summary.json"));
+}
+
+TEST(CfdDemCase, BothInletKindsAreAnInputError) {
+  const CaseRun r = run_case(tiny("end_time_s = 0.01\nfluid_time_step_s = 1e-3\ndem_time_step_s = 2.5e-5\n",
+                                  "size_m = [0.012, 0.012, 0.024]\ncells = [2, 2, 4]\n",
+                                  "velocity_m_per_s = 0.01\npressure_history = \"p.csv\"\n"),
+                             "p.csv", "time_s,pressure_pa\n0,0\n1,1\n");
+  EXPECT_EQ(r.cli.code, 2);
+  EXPECT_NE(r.cli.err.find("pressure_history"), std::string::npos) << r.cli.err;
+}
+
+// Eight touching 2 mm grains in one 6 mm cell: eps = 1 - 8 (pi/6) 8e-9 / 2.16e-7 = 0.845, below a
+// floor of 0.9: a numerical error (exit 3) naming the cell.
+TEST(CfdDemCase, VoidFractionBelowTheFloorNamesTheCells) {
+  std::string csv = "x_m,y_m,z_m,radius_m\n";
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i)
+        csv += std::to_string(0.002 + 0.002 * i) + "," + std::to_string(0.002 + 0.002 * j) + "," +
+               std::to_string(0.002 + 0.002 * k) + ",0.001\n";
+  const CaseRun r = run_case(
+      tiny("end_time_s = 0.01\nfluid_time_step_s = 1e-3\ndem_time_step_s = 2.5e-5\n",
+           "size_m = [0.012, 0.012, 0.024]\ncells = [2, 2, 4]\n", "velocity_m_per_s = 0.0\n",
+           "source = \"csv\"\nfile = \"grains.csv\"\n", "[void_fraction]\nfloor = 0.9\ncap = 0.95\n"),
+      "grains.csv", csv);
+  EXPECT_EQ(r.cli.code, 3) << r.cli.err;
+  EXPECT_NE(r.cli.err.find("cell"), std::string::npos) << r.cli.err;
+}
