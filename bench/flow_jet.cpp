@@ -49,11 +49,16 @@ Options parse(int argc, char** argv) {
       if (i + 1 >= argc) throw std::runtime_error("missing value after " + a);
       return argv[++i];
     };
-    if (a == "--case") o.case_file = next();
-    else if (a == "--threads") o.threads = std::stoi(next());
-    else if (a == "--export") o.export_dir = next();
-    else if (a == "--set") o.overrides.push_back(next());
-    else throw std::runtime_error("unknown argument " + a);
+    if (a == "--case")
+      o.case_file = next();
+    else if (a == "--threads")
+      o.threads = std::stoi(next());
+    else if (a == "--export")
+      o.export_dir = next();
+    else if (a == "--set")
+      o.overrides.push_back(next());
+    else
+      throw std::runtime_error("unknown argument " + a);
   }
   return o;
 }
@@ -81,9 +86,9 @@ void write_peer_inputs(const erosim::cfd::GeometryFlow& g, const std::filesystem
       << "\nmax_iterations = " << s.controls.max_iterations << "\ninlet_velocity_x = " << U.x
       << "\ninlet_velocity_y = " << U.y << "\ninlet_velocity_z = " << U.z << "\nk_inlet = " << k
       << "\nepsilon_inlet = " << eps << "\nomega_inlet = " << omega << "\nmodel = " << model
-      << "\nroughness_m = " << s.soil_roughness
-      << "\nconsistent = " << (s.controls.consistent ? "yes" : "no") << "\nalpha_u = " << s.controls.alpha_u
-      << "\nalpha_p = " << s.controls.alpha_p << "\nalpha_turbulence = " << s.turbulence.alpha << "\n";
+      << "\nroughness_m = " << s.soil_roughness << "\nconsistent = " << (s.controls.consistent ? "yes" : "no")
+      << "\nalpha_u = " << s.controls.alpha_u << "\nalpha_p = " << s.controls.alpha_p
+      << "\nalpha_turbulence = " << s.turbulence.alpha << "\n";
 }
 
 }  // namespace

@@ -118,7 +118,8 @@ int main(int argc, char** argv) {
     core::Config config =
         core::Config::from_string(cases::demo_case_toml(), "built-in demo case", cases::demo_data_dir());
     cases::run_case(config, demo_out);
-    std::cout << "demo results in " << demo_out << "/ (summary.json; one folder per step with its CSV and plots/)\n";
+    std::cout << "demo results in " << demo_out
+              << "/ (summary.json, the JET scour CSV, plots/ and vtk/; calculators/ one folder per step)\n";
   });
 
   std::string describe_name;

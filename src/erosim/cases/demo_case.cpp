@@ -1,5 +1,5 @@
 // `erosim demo`: the showcase (issue 4). First the laboratory JET scour by mesh morphing of the
-// dissertation's §3.3 (cases/scour/jet.toml: nozzle 3.2 m/s, RH 3 mm, the medium-erodibility erosion
+// dissertation's §3.3 (cases/scour/jet.toml: nozzle 3.2 m/s, smooth soil, the medium-erodibility erosion
 // function zdot = 1 mm/hr/Pa (tau - 5 Pa)+, 10 minutes), with its outputs and plots at the top of
 // OUTDIR; then the calculators on bundled data, each into OUTDIR/calculators/<step>/. The example
 // case files of cases/ are compiled in (demo_data.hpp); the demo writes them to OUTDIR/inputs/ and
@@ -114,8 +114,9 @@ class DemoCase final : public CaseType {
  private:
   /// The JET scour, run into the demo's own output directory (its CSV, VTK and plots at the top).
   static core::Json run_scour(RunContext& ctx, const std::filesystem::path& inputs) {
-    std::cout << "\n== JET scour by mesh morphing: nozzle 3.2 m/s, RH 3 mm, zdot = 1 mm/hr/Pa (tau - 5 Pa)+, "
-                 "10 min\n";
+    std::cout
+        << "\n== JET scour by mesh morphing: nozzle 3.2 m/s, smooth soil, zdot = 1 mm/hr/Pa (tau - 5 Pa)+, "
+           "10 min\n";
     core::Config config = core::Config::from_file(inputs / scour_case_file);
     std::unique_ptr<CaseType> scour = configure_case(config);
     core::write_file_atomic(ctx.out->path("scour.resolved.toml"), config.resolved_toml());
@@ -124,7 +125,7 @@ class DemoCase final : public CaseType {
     for (const char* key : {"final_max_depth_mm", "peak_shear_stress_pa_first", "peak_shear_stress_pa_last",
                             "steps", "remeshes", "wall_time_s"})
       if (const core::Json* v = r.find(key)) std::cout << fmt::format("   {:<40} {}\n", key, brief_text(*v));
-    std::cout << "   (dissertation §3.3: peak shear 56.1 Pa at 1 min, 35.6 Pa at 10 min)\n";
+    std::cout << "   (dissertation §3.3, RH 3 mm: peak shear 56.1 Pa at 1 min, 35.6 Pa at 10 min)\n";
     return r;
   }
 

@@ -516,13 +516,22 @@ class ScourCase final : public CaseType {
     if (!profile_.rows.empty()) {
       core::PlotSpec q;
       q.title = fmt::format("{}: soil boundary", kind_);
-      q.xlabel = "x (mm)";
-      q.ylabel = "r (mm)";
+      // The JET crater and the BET borehole as an engineer draws them: radius across, the axial
+      // coordinate (elevation above the original surface / height above the bottom) up; the HET
+      // hole along its axis, the radius up.
+      const bool radial_across = kind_ == "jet" || kind_ == "bet";
+      q.xlabel = radial_across ? "distance from the axis (mm)" : "x along the hole (mm)";
+      q.ylabel = kind_ == "jet"   ? "elevation above the original surface (mm)"
+                 : kind_ == "bet" ? "height above the original bottom (mm)"
+                                  : "r (mm)";
       q.key = "outside right";
       for (double tt : times_) {
         core::PlotSeries c{fmt::format("t = {:g} min", tt / 60), {}, {}, "lines", "lw 2"};
         for (const auto& r : profile_.rows)
-          if (r[0] == tt) c.x.push_back(r[1]), c.y.push_back(r[2]);
+          if (r[0] == tt) {
+            c.x.push_back(radial_across ? r[2] : r[1]);
+            c.y.push_back(radial_across ? r[1] : r[2]);
+          }
         q.series.push_back(c);
       }
       save_plot(ctx, q, "profiles");

@@ -212,7 +212,8 @@ GeometryFlowSetup GeometryFlowSetup::from_config(const core::Section& root) {
   // otherwise - the dissertation's RH is the roughness of the soil only (§3.2).
   const core::Section boundary = root.section_or_empty("boundary");
   s.soil_roughness = boundary.section_or_empty("soil").get_non_negative_or("roughness_height_mm", 0.0) * 1e-3;
-  s.wall_roughness = boundary.section_or_empty("walls").get_non_negative_or("roughness_height_mm", 0.0) * 1e-3;
+  s.wall_roughness =
+      boundary.section_or_empty("walls").get_non_negative_or("roughness_height_mm", 0.0) * 1e-3;
   s.turbulence.roughness_height = s.wall_roughness;
   s.turbulence.patch_roughness = {{"soil", s.soil_roughness}};
 

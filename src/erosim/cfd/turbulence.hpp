@@ -117,7 +117,7 @@
 namespace erosim::cfd {
 
 struct TurbulenceOptions {
-  double roughness_height = 0.0;      ///< equivalent sand-grain roughness k_s of the walls (m)
+  double roughness_height = 0.0;  ///< equivalent sand-grain roughness k_s of the walls (m)
   /// k_s of named wall patches (m) where it differs from roughness_height (the rough soil).
   std::vector<std::pair<std::string, double>> patch_roughness;
   double kappa = 0.41;                ///< von Karman constant
