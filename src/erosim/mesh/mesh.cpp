@@ -234,7 +234,6 @@ void Mesh::detect_2d() {
   }
 }
 
-namespace {
 // Closest point on triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
 Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 ab = b - a, ac = c - a, ap = p - a;
@@ -255,7 +254,6 @@ Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3
   const double denom = 1.0 / (va + vb + vc);
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
-}  // namespace
 
 const std::vector<double>& Mesh::wall_distance() const {
   if (!wall_distance_.empty() || n_cells_ == 0) return wall_distance_;

@@ -129,6 +129,11 @@ class Mesh {
   double wedge_angle_ = 0;
 };
 
+/// Closest point on the triangle abc to p (Ericson 2005, Real-Time Collision Detection, §5.1.5):
+/// used for exact point-to-polygon wall distances (mesh) and distances to the moving boundary
+/// (motion).
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
+
 /// One cell given by its faces, each an ordered point list whose normal points out of the cell.
 /// Repeated consecutive points are removed; faces left with fewer than 3 points are dropped (the
 /// collapsed faces of wedge cells on the axis).
