@@ -24,6 +24,8 @@ if [ ! -f /usr/share/openfoam/etc/bashrc ]; then
   exit 0
 fi
 echo "== OpenFOAM simpleFoam on the same mesh"
+# OpenFOAM's bashrc reads unset variables: not under `set -u`.
+set +u
 # shellcheck disable=SC1091
 source /usr/share/openfoam/etc/bashrc > /dev/null 2>&1
 export WM_PROJECT_DIR=/usr/share/openfoam
@@ -36,11 +38,14 @@ iters=$(grep -c '^Time =' log.simpleFoam)
 simpleFoam -postProcess -func wallShearStress -latestTime > log.wss 2>&1
 postProcess -func writeCellCentres -latestTime > log.cc 2>&1
 peak=$(/usr/bin/python3 "$here/peers/openfoam_jet/soil_peak.py" "$work/of")
-of=$(/usr/bin/python3 -c "print(f'{$t1 - $t0:.2f}')")
-echo "simpleFoam: $iters iterations, wall $of s; $peak"
+total=$(/usr/bin/python3 -c "print(f'{$t1 - $t0:.2f}')")
+tol=$(grep '^tolerance' erosim_bc.txt | awk '{print $3}')
+read -r tol_iter of < <(/usr/bin/python3 "$here/peers/openfoam_jet/time_to_tolerance.py" log.simpleFoam "$tol")
+echo "simpleFoam: $iters iterations in $total s; p, Ux, Uy, k, eps below $tol at iteration $tol_iter after $of s; $peak"
+[ "$of" = "nan" ] && of=$total
 /usr/bin/python3 - "$e1" "$e2" "$of" <<'PY'
 import sys
 e1, e2, of = map(float, sys.argv[1:])
-print(f"ratio erosim / simpleFoam wall time: 1 thread {e1 / of:.3f}, 2 threads {e2 / of:.3f}"
+print(f"ratio erosim / simpleFoam time to the same tolerance: 1 thread {e1 / of:.3f}, 2 threads {e2 / of:.3f}"
       " (aim <= 0.5; simpleFoam runs on one core)")
 PY
