@@ -14,6 +14,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <numeric>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -29,6 +30,15 @@
 
 namespace erosim::cases {
 namespace {
+
+/// Storage indices of the particles in increasing id: the engine reorders its arrays (spatial sort
+/// of runs with >= 1024 grains), while trajectory.csv and particles.csv list the grains by id.
+std::vector<std::size_t> id_order(const dem::Particles& p) {
+  std::vector<std::size_t> order(p.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
+  return order;
+}
 
 using dem::Vec3;
 
@@ -318,7 +328,7 @@ class DemCaseBase : public CaseType {
       const auto& p = sim.particles();
       history->row({sim.time(), p.kinetic_energy(), st.coordination_number, porosity, st.max_overlap_ratio});
       if (trajectory)
-        for (std::size_t i = 0; i < p.size(); ++i) {
+        for (std::size_t i : id_order(p)) {
           if (n0 > 100 && !trajectory_ids_.count(p.id[i])) continue;
           trajectory->row({sim.time(), static_cast<double>(p.id[i]), p.x[i].x, p.x[i].y, p.x[i].z, p.v[i].x,
                            p.v[i].y, p.v[i].z, p.w[i].x, p.w[i].y, p.w[i].z});
@@ -406,7 +416,7 @@ class DemCaseBase : public CaseType {
       core::CsvWriter pc(ctx.out->path("particles.csv"),
                          {"id", "x_m", "y_m", "z_m", "radius_m", "vx_m_per_s", "vy_m_per_s", "vz_m_per_s",
                           "wx_rad_per_s", "wy_rad_per_s", "wz_rad_per_s", "material"});
-      for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t i : id_order(p))
         pc.row_text({std::to_string(p.id[i]), fmt::format("{:.10g}", p.x[i].x),
                      fmt::format("{:.10g}", p.x[i].y), fmt::format("{:.10g}", p.x[i].z),
                      fmt::format("{:.10g}", p.radius[i]), fmt::format("{:.10g}", p.v[i].x),
