@@ -24,6 +24,17 @@ inline mesh::BlockMesh2D duct_section(double L, double H, int nx, int ny, bool a
   return bm;
 }
 
+/// SIMPLEC (alpha_U 0.9, alpha_p 1) to 1e-6 with upwind convection, for fully developed duct flows
+/// (pipe, channel): the converged convection term is zero whatever the scheme, and upwind keeps the
+/// transient from rest stable on coarse meshes (linear upwind diverges with <= 10 radial cells).
+inline SimpleControls developed_flow_controls(int max_iterations) {
+  SimpleControls c;
+  c.consistent = true, c.alpha_u = 0.9, c.alpha_p = 1.0, c.tolerance = 1e-6;
+  c.max_iterations = max_iterations;
+  c.convection = Convection::upwind;
+  return c;
+}
+
 struct ProfileError {
   double l2 = 0;          ///< volume-weighted RMS of u_x - u_exact, over the bulk velocity
   double max = 0;         ///< max |u_x - u_exact| / U_b

@@ -46,15 +46,7 @@ TEST(WallFunction, RoughnessFunctionRegimes) {
 
 namespace {
 SimpleControls pipe_controls() {
-  SimpleControls c;
-  c.consistent = true;
-  c.alpha_u = 0.9, c.alpha_p = 1.0;
-  c.tolerance = 1e-6;
-  c.max_iterations = 4000;
-  // Fully developed: the converged convection term is zero whatever the scheme; upwind keeps the
-  // transient from rest stable on coarse meshes (linear upwind diverges with <= 10 radial cells).
-  c.convection = Convection::upwind;
-  return c;
+  return erosim::cfd::testing::developed_flow_controls(4000);
 }
 }  // namespace
 

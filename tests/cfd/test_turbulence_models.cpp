@@ -60,13 +60,7 @@ TEST(KOmegaSSTWall, OmegaLimits) {
 
 namespace {
 SimpleControls pipe_controls() {
-  SimpleControls c;
-  c.consistent = true;
-  c.alpha_u = 0.9, c.alpha_p = 1.0;
-  c.tolerance = 1e-6;
-  c.max_iterations = 4000;
-  c.convection = Convection::upwind;  // fully developed: the converged convection term is zero
-  return c;
+  return erosim::cfd::testing::developed_flow_controls(4000);
 }
 
 void pipe_case(const char* model, double re, double rr, int ny, double grading, double y_plus_lo,

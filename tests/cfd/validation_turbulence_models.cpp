@@ -19,10 +19,7 @@ using erosim::cfd::testing::turbulent_pipe_model_at;
 
 namespace {
 SimpleControls controls() {
-  SimpleControls c;
-  c.consistent = true, c.alpha_u = 0.9, c.alpha_p = 1.0, c.tolerance = 1e-6, c.max_iterations = 8000;
-  c.convection = Convection::upwind;  // fully developed: the converged convection term is zero
-  return c;
+  return erosim::cfd::testing::developed_flow_controls(8000);
 }
 
 struct Case {
