@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "erosim/core/error.hpp"
 #include "erosim/geotech/erosion_function.hpp"
@@ -83,4 +85,73 @@ TEST(ScourRegenerateValidation, JetDefaultMeshTenMinutes) {
   std::printf("without: depth %.4f mm, %ld steps, %d remeshes, stopped: %s\n", n.depth * 1e3, n.steps,
               n.remeshes, n.error.c_str());
   RecordProperty("without_regeneration", n.error.empty() ? "ran through" : n.error);
+}
+
+// ---- the BET (scour::bet_regenerator) ----
+namespace {
+// A BET-like stress with the corner's recirculation: on the bottom 65 exp(-((r - 31 mm)/12 mm)^2)
+// Pa (the peak under the annulus's inner half, as the first CFD solve of cases/scour/bet.toml has
+// it), on the side 60 (h/13 mm) exp(1 - h/13 mm) Pa (peak 13 mm above the bottom), both low at the
+// corner (8 Pa and 0): the bottom and the side erode past the corner point, which leaves a tooth
+// of soil there - the shape the y+ ~ 1 mesh's corner cells fold on.
+double bet_corner_stress(const mesh::Vec3& x) {
+  const double r = std::hypot(x.y, x.z);
+  if (x.x <= 0 && r <= 0.05) return 65.0 * std::exp(-std::pow((r - 0.031) / 0.012, 2));
+  const double h = std::max(0.0, x.x) / 0.013;
+  return 60.0 * h * std::exp(1 - h);
+}
+
+Outcome run_bet(bool regenerate, double end) {
+  const mesh::BetGeometry g;
+  mesh::MeshControls c;  // defaults: target y+ = 1, growth 1.15, refinement 1
+  // the rod bore's velocity 5.68e-3 m^3/s / (pi ri^2) = 4.52 m/s over its diameter 40 mm, as the
+  // CFD set-up sizes the BET mesh (cfd::make_geometry_mesh)
+  const double ub = 5.68e-3 / (std::numbers::pi * 0.02 * 0.02);
+  const double first = mesh::first_cell_height(c, ub, 0.04, 1e-6);
+  scour::PrescribedShearSource src(mesh::make_bet_mesh(g, c, first), {"soil"}, bet_corner_stress);
+  const geotech::LinearErosionFunction ef(1.0, 5.0);
+  scour::ScourSettings s;  // the case's (cases/scour/bet.toml): laplacian, 10 smoothing passes
+  s.motion_model = "laplacian";
+  s.smoothing_passes = 10;
+  if (regenerate) s.regenerate = scour::bet_regenerator(g, src.mesh());
+  scour::ScourLoop loop(src, ef, s);
+  loop.start();
+  Outcome r;
+  try {
+    while (loop.time() < end) loop.step(end);
+  } catch (const core::NumericalError& e) {
+    r.error = e.what();
+  }
+  EXPECT_TRUE(mesh::check_mesh(src.mesh()).ok());
+  r.depth = loop.max_scour();
+  r.balance = loop.eroded_volume() / loop.rate_area_integral();
+  r.regenerations = loop.regenerations();
+  r.remeshes = loop.remeshes();
+  r.steps = loop.steps();
+  return r;
+}
+}  // namespace
+
+TEST(ScourRegenerateValidation, BetDefaultMeshTenMinutes) {
+  omp_set_num_threads(1);
+  const double end = 600;
+  const Outcome r = run_bet(true, end);
+  EXPECT_EQ(r.error, "");
+  // The bottom under the stress peak (r = 31 mm) is level and sinks at (65 - 5) mm/hr: 10 mm in
+  // 10 minutes; 2 %: vertex averaging over the peak and the explicit step.
+  const double expected = (65.0 - 5.0) / 3.6e6 * end;
+  EXPECT_NEAR(r.depth, expected, 0.02 * expected);
+  EXPECT_GE(r.regenerations, 1);
+  EXPECT_NEAR(r.balance, 1.0, 0.01);  // issue 4: 1 %
+  RecordProperty("depth_mm", std::to_string(r.depth * 1e3));
+  RecordProperty("steps", std::to_string(r.steps));
+  RecordProperty("regenerations", std::to_string(r.regenerations));
+  RecordProperty("remeshes", std::to_string(r.remeshes));
+  RecordProperty("mass_balance", std::to_string(r.balance));
+  std::printf(
+      "BET with regeneration: depth %.4f mm, %ld steps, %d regenerations, %d remeshes, balance %.5f\n",
+      r.depth * 1e3, r.steps, r.regenerations, r.remeshes, r.balance);
+  const Outcome off = run_bet(false, end);
+  std::printf("BET without regeneration: depth %.4f mm, %ld steps, %d remeshes%s%s\n", off.depth * 1e3,
+              off.steps, off.remeshes, off.error.empty() ? "" : ", stopped: ", off.error.c_str());
 }

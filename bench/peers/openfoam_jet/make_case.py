@@ -8,18 +8,36 @@ simpleFoam solves the same problem: velocity inlet on `inlet`, zero pressure on 
 walls with Spalding's wall function for nut (OpenFOAM's nutUSpaldingWallFunction, the law erosim's
 k_epsilon wall treatment uses), the same turbulence model and the same residual tolerance.
 
-usage: make_case.py CASE
+usage: make_case.py CASE [--low-re-epsilon] [--model NAME]
+  --low-re-epsilon  epsilonWallFunction with `lowReCorrection yes`: below OpenFOAM's yPlusLam (11.53)
+                    the wall-cell epsilon is the viscous-sublayer 2 k nu / y^2 instead of the log-law
+                    C_mu^{3/4} k^{3/2} / (kappa y): the nearest v1912 has to erosim's binomial blend of
+                    the two for wall cells at y+ ~ 1 (bench/flow_jet_far_field.sh).
+  --model NAME      the RAS model instead of the exported one (e.g. kEpsilon, kOmegaSST,
+                    LienLeschziner).
+  --low-re-wall     walls for a low-Reynolds-number model that integrates to the wall (e.g.
+                    LienLeschziner): nut nutLowReWallFunction (nu_t = 0, the shear from the wall cell's
+                    gradient), k = 1e-12 (k = 0 divides by zero in LienLeschziner's wall-face
+                    values), epsilon zero gradient.
 """
+import argparse
 import os
 import re
-import sys
 
-case = sys.argv[1]
+args = argparse.ArgumentParser(description="erosim mesh -> simpleFoam case")
+args.add_argument("case")
+args.add_argument("--low-re-epsilon", action="store_true")
+args.add_argument("--model")
+args.add_argument("--low-re-wall", action="store_true")
+opts = args.parse_args()
+case = opts.case
 bc = {}
 for line in open(os.path.join(case, "erosim_bc.txt")):
     if "=" in line:
         key, value = (s.strip() for s in line.split("=", 1))
         bc[key] = value
+if opts.model:
+    bc["model"] = opts.model
 
 boundary = open(os.path.join(case, "constant", "polyMesh", "boundary")).read()
 patches = re.findall(r"^\s*(\w+)\s*\{\s*type\s+(\w+);", boundary, re.M)
@@ -88,18 +106,23 @@ def nut_rule(p, t):
         return "type calculated; value uniform 0;"
     if p == "soil" and ks > 0:
         return "type nutkRoughWallFunction; Ks uniform {}; Cs uniform 0.5; value uniform 0;".format(ks)
+    if opts.low_re_wall:
+        return "type nutLowReWallFunction; value uniform 0;"
     return "type nutUSpaldingWallFunction; value uniform 0;"
 
 
 field("U", "volVectorField", "[0 1 -1 0 0 0 0]", U, u_rule)
 field("p", "volScalarField", "[0 2 -2 0 0 0 0]", "0", p_rule)
 field("k", "volScalarField", "[0 2 -2 0 0 0 0]", k_in,
-      turb_rule(k_in, "type kqRWallFunction; value uniform {};".format(k_in)))
+      turb_rule(k_in, "type fixedValue; value uniform 1e-12;" if opts.low_re_wall else
+                "type kqRWallFunction; value uniform {};".format(k_in)))
 field("nut", "volScalarField", "[0 2 -1 0 0 0 0]", "0", nut_rule)
-second = "epsilon" if "Epsilon" in model else "omega"
+second = "omega" if "Omega" in model else "epsilon"
 if second == "epsilon":
-    field("epsilon", "volScalarField", "[0 2 -3 0 0 0 0]", eps_in,
-          turb_rule(eps_in, "type epsilonWallFunction; value uniform {};".format(eps_in)))
+    eps_wall = "type zeroGradient;" if opts.low_re_wall else \
+        "type epsilonWallFunction; lowReCorrection {}; value uniform {};".format(
+            "yes" if opts.low_re_epsilon else "no", eps_in)
+    field("epsilon", "volScalarField", "[0 2 -3 0 0 0 0]", eps_in, turb_rule(eps_in, eps_wall))
 else:
     field("omega", "volScalarField", "[0 0 -1 0 0 0 0]", om_in,
           turb_rule(om_in, "type omegaWallFunction; value uniform {};".format(om_in)))

@@ -148,8 +148,9 @@ class ScourCase final : public CaseType {
     else
       src =
           make_checked<scour::AnalyticHetShearSource>(het_, controls_, first_cell_, pressure_drop_, patches_);
-    // Block-mesh regeneration from the current boundary (JET, HET; scour/regenerate.hpp).
+    // Block-mesh regeneration from the current boundary (JET, HET, BET; scour/regenerate.hpp).
     if (regenerate_ && kind_ == "jet") s_.regenerate = scour::jet_regenerator(setup_->jet, src->mesh());
+    if (regenerate_ && kind_ == "bet") s_.regenerate = scour::bet_regenerator(setup_->bet, src->mesh());
     if (regenerate_ && kind_ == "het")
       s_.regenerate = scour::het_regenerator(setup_ ? setup_->het : het_, src->mesh());
     scour::ScourLoop loop(*src, *erosion_, s_);

@@ -7,6 +7,9 @@
 //   wedge          scalars: zero gradient; vectors: psi_P rotated into the wedge plane
 //                  (OpenFOAM wedgeFvPatchField; this is what makes the hoop-stress term);
 //   empty          front/back of a 2D mesh: no contribution at all.
+// A generic patch can also be inlet-outlet (OpenFOAM inletOutlet): zero gradient on faces with
+// outflow, a fixed inflow value on faces with backflow (phi < 0), switched per face by
+// update_inlet_outlet(phi); bc_of_face reports the current choice.
 // The patch type of the mesh fixes symmetry / wedge / empty; wall and generic patches take
 // fixed_value or zero_gradient.
 #include <functional>
@@ -70,7 +73,35 @@ class Field {
   const FvMesh& fv() const { return *fv_; }
   const std::string& name() const { return name_; }
   BcType bc(int patch) const { return bc_[patch]; }
-  BcType bc_of_face(label f) const { return bc_[fv_->patch(f)]; }
+  BcType bc_of_face(label f) const {
+    return !backflow_.empty() && backflow_[f - fv_->n_internal()] ? BcType::fixed_value : bc_[fv_->patch(f)];
+  }
+
+  /// Inlet-outlet on patch `name`: zero gradient where the flux leaves, `inflow` where it enters.
+  void set_inlet_outlet(const std::string& patch, const T& inflow) {
+    const int p = checked_patch(patch, BcType::zero_gradient);
+    bc_[p] = BcType::zero_gradient;
+    if (inflow_.empty()) inflow_.assign(boundary.size(), Traits<T>::zero()), io_.assign(bc_.size(), 0);
+    io_[p] = 1;
+    const auto& P = fv_->mesh().patches()[p];
+    for (label f = P.start; f < P.end(); ++f) inflow_[f - fv_->n_internal()] = inflow;
+    backflow_.assign(boundary.size(), 0);
+    correct_boundary();
+  }
+  /// Switch the inlet-outlet faces by the sign of the face flux phi (all faces, outward positive).
+  void update_inlet_outlet(const std::vector<double>& phi) {
+    if (inflow_.empty()) return;
+    const label ni = fv_->n_internal();
+    const auto& patches = fv_->mesh().patches();
+    for (std::size_t p = 0; p < patches.size(); ++p) {
+      if (!io_[p]) continue;
+      for (label f = patches[p].start; f < patches[p].end(); ++f) {
+        const bool in = phi[f] < 0;
+        backflow_[f - ni] = in;
+        boundary[f - ni] = in ? inflow_[f - ni] : cells[fv_->mesh().owner()[f]];
+      }
+    }
+  }
 
   /// Fixed value on patch `name`, uniform or as a function of the face centre (a profile).
   void set_fixed(const std::string& patch, const T& value) {
@@ -94,22 +125,27 @@ class Field {
   /// Refresh the boundary values that follow the cells (all but fixed_value).
   void correct_boundary() {
     const FvMesh& fv = *fv_;
+    const Mesh& m = fv.mesh();
     const label ni = fv.n_internal();
-    for (label b = 0; b < fv.n_boundary(); ++b) {
-      const label f = b + ni;
-      const T& c = cells[fv.mesh().owner()[f]];
-      switch (bc_[fv.patch(f)]) {
+    const auto& own = m.owner();
+    // Patch by patch: the condition is chosen once per patch (per face on inlet-outlet patches).
+    const auto& patches = m.patches();
+    for (std::size_t p = 0; p < patches.size(); ++p) {
+      const label f0 = patches[p].start, f1 = patches[p].end();
+      const bool io = !io_.empty() && io_[p];
+      switch (bc_[p]) {
         case BcType::fixed_value:
           break;
         case BcType::zero_gradient:
         case BcType::empty:
-          boundary[b] = c;
+          for (label f = f0; f < f1; ++f)
+            if (!io || !backflow_[f - ni]) boundary[f - ni] = cells[own[f]];
           break;
         case BcType::symmetry:
-          boundary[b] = reflect_half(c, fv.normal(f));
+          for (label f = f0; f < f1; ++f) boundary[f - ni] = reflect_half(cells[own[f]], fv.normal(f));
           break;
         case BcType::wedge:
-          boundary[b] = rotate(fv.wedge_half(f), c);
+          for (label f = f0; f < f1; ++f) boundary[f - ni] = rotate(fv.wedge_half(f), cells[own[f]]);
           break;
       }
     }
@@ -121,7 +157,7 @@ class Field {
     const double delta = fv_->mesh().delta_coeffs()[f];
     const T& c = cells[fv_->mesh().owner()[f]];
     a = b = 0;
-    switch (bc_[fv_->patch(f)]) {
+    switch (bc_of_face(f)) {
       case BcType::fixed_value:
         a = -delta, b = delta * Traits<T>::get(face_value(f), cmpt);
         break;
@@ -163,6 +199,11 @@ class Field {
                                   std::string(mesh::to_string(t)) + "; its condition is fixed by the type");
     return p;
   }
+  // Inlet-outlet patches: flag per patch, inflow value and current backflow flag per boundary face
+  // (all empty without such a patch).
+  std::vector<char> io_, backflow_;
+  std::vector<T> inflow_;
+
   static T reflect_half(const T& v, const Vec3& n) {
     if constexpr (Traits<T>::n == 3)
       return v - dot(v, n) * n;

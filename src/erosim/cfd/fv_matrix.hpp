@@ -6,6 +6,9 @@
 // the diagonal are shared by all components; boundary conditions that differ per component
 // (symmetry, wedge) add to diag_bc. Operators in operators.hpp build matrices; + and - combine
 // them; `== s` moves an explicit source (per unit volume) to the right-hand side.
+#include <omp.h>
+
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -157,31 +160,83 @@ class FvMatrix {
   }
 
   /// Solve for psi (each solved component), then refresh its boundary values. Returns the
-  /// performance of each component (unsolved components report zero).
+  /// performance of each component (unsolved components report zero). The components of a vector
+  /// are independent systems: on meshes of `concurrent_cells` or more they are solved on separate
+  /// threads, each with its own solver (solver.sibling(k)) and workspace. Each system's solve is
+  /// the same sequence of operations either way, so the result does not depend on the threads.
   std::vector<SolverPerformance> solve(const LinearSolver& solver) {
-    std::vector<SolverPerformance> perf(Traits<T>::n);
-    Workspace w(*this);
-    const double factor = Traits<T>::n > 1 ? common_factor(w) : 0.0;
+    constexpr int nk = Traits<T>::n;
+    std::vector<SolverPerformance> perf(nk);
     const label n = fv().n_cells();
+    std::array<int, nk> ks{};
+    int nsolve = 0;
+    for (int k = 0; k < nk; ++k)
+      if (solved(k))
+        ks[static_cast<std::size_t>(nsolve++)] = k;
+      else
+        for (auto& v : psi_->cells) Traits<T>::set(v, k, 0.0);
+    if (nsolve == 0) return perf;
     // Laplacians are negative definite in this sign convention: CG wants them positive. The
     // normalisation factor is invariant under the sign change (it is made of absolute values).
-    int first = 0;
-    while (first < Traits<T>::n && !solved(first)) ++first;
-    if (n > 0 && first < Traits<T>::n && diag_of(0, first) < 0) w.negate(fv());
-    for (int k = 0; k < Traits<T>::n; ++k) {
-      if (!solved(k)) {
-        for (auto& v : psi_->cells) Traits<T>::set(v, k, 0.0);
-        continue;
+    const bool negate = n > 0 && diag_of(0, ks[0]) < 0;
+    std::array<const LinearSolver*, nk> solvers{};
+    std::array<LinearSolver::System*, nk> ws{};
+    for (int j = 0; j < nsolve; ++j) {
+      const auto jj = static_cast<std::size_t>(j);
+      solvers[jj] = &solver.sibling(j);
+      ws[jj] = &solvers[jj]->system();
+      fill(*ws[jj], ks[jj], negate ? -1.0 : 1.0);
+    }
+    // As many threads as components, but never more than the caller allows (omp_set_num_threads).
+    const int threads = std::min(nsolve, omp_get_max_threads());
+    const bool concurrent = threads > 1 && n >= concurrent_cells;
+    // The components of a vector share the largest normalisation factor among them.
+    std::array<double, nk> factors{};
+    if (nk > 1) {
+#pragma omp parallel for schedule(static, 1) num_threads(threads) if (concurrent)
+      for (int j = 0; j < nsolve; ++j) {
+        const auto jj = static_cast<std::size_t>(j);
+        factors[jj] = norm_factor(ws[jj]->A, ws[jj]->b, ws[jj]->x);
       }
-      w.load(*this, k);
-      perf[k] = solver.solve(w.A, w.b, w.x, factor);
-      for (label c = 0; c < n; ++c) Traits<T>::set(psi_->cells[c], k, w.x[c]);
+    }
+    const double factor = *std::max_element(factors.begin(), factors.begin() + nsolve);
+#pragma omp parallel for schedule(static, 1) num_threads(threads) if (concurrent)
+    for (int j = 0; j < nsolve; ++j) {
+      const auto jj = static_cast<std::size_t>(j);
+      perf[static_cast<std::size_t>(ks[jj])] = solvers[jj]->solve(ws[jj]->A, ws[jj]->b, ws[jj]->x, factor);
+    }
+    for (int j = 0; j < nsolve; ++j) {
+      const auto jj = static_cast<std::size_t>(j);
+      for (label c = 0; c < n; ++c) Traits<T>::set(psi_->cells[c], ks[jj], ws[jj]->x[c]);
     }
     psi_->correct_boundary();
     return perf;
   }
+  /// Cells from which the components of a vector are solved concurrently (below, one thread
+  /// waking another costs more than half a small solve).
+  static constexpr label concurrent_cells = 4096;
 
  private:
+  // Component k of this equation, times `sign`, into S: the matrix (on the mesh pattern, copied only
+  // when S was last used for another mesh), the right-hand side and the current psi as the start.
+  void fill(LinearSolver::System& S, int k, double sign) const {
+    const FvMesh& f = fv();
+    const label n = f.n_cells();
+    if (S.pattern_id != f.pattern_id()) {
+      S.A = f.pattern();
+      S.b.resize(n), S.x.resize(n);
+      S.pattern_id = f.pattern_id();
+    }
+    double* v = S.A.valuePtr();
+    for (label i = 0; i < f.n_internal(); ++i)
+      v[f.upper_pos(i)] = sign * upper[i], v[f.lower_pos(i)] = sign * lower[i];
+    const auto& x = psi_->cells;
+    for (label c = 0; c < n; ++c) {
+      v[f.diag_pos(c)] = sign * diag_of(c, k);
+      S.b[c] = sign * Traits<T>::get(source[c], k);
+      S.x[c] = Traits<T>::get(x[c], k);
+    }
+  }
   // One CSR matrix on the mesh pattern shared by the components (they differ only in the
   // diagonal), with the right-hand side and the solution of the current component.
   struct Workspace {

@@ -1,10 +1,13 @@
 #include "erosim/cfd/fv_mesh.hpp"
 
+#include <atomic>
 #include <cmath>
 
 namespace erosim::cfd {
 
 FvMesh::FvMesh(const Mesh& mesh) : mesh_(&mesh) {
+  static std::atomic<std::uint64_t> constructed{0};
+  pattern_id_ = ++constructed;
   const label nc = n_cells(), ni = n_internal();
   // Pattern: diagonal plus the two entries of every internal face.
   std::vector<Eigen::Triplet<double, int>> t;

@@ -2,6 +2,7 @@
 // Finite-volume view of a mesh::Mesh: per-boundary-face patch types, unit normals and the wedge
 // transforms, and the sparsity pattern of the cell matrices (shared by every equation).
 #include <Eigen/Sparse>
+#include <cstdint>
 #include <vector>
 
 #include "erosim/mesh/mesh.hpp"
@@ -51,6 +52,9 @@ class FvMesh {
   int diag_pos(label c) const { return diag_pos_[c]; }
   int upper_pos(label f) const { return upper_pos_[f]; }  ///< row owner, column neighbour
   int lower_pos(label f) const { return lower_pos_[f]; }  ///< row neighbour, column owner
+  /// Different for every FvMesh constructed in the process (a copy keeps it, with the same
+  /// pattern): a matrix kept on one mesh's pattern (LinearSolver::system) is never used for another.
+  std::uint64_t pattern_id() const { return pattern_id_; }
 
  private:
   const Mesh* mesh_;
@@ -61,6 +65,7 @@ class FvMesh {
   SparseMatrix pattern_;
   std::vector<int> diag_pos_, upper_pos_, lower_pos_;
   unsigned long revision_ = 0;
+  std::uint64_t pattern_id_ = 0;
 };
 
 }  // namespace erosim::cfd

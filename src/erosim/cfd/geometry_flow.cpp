@@ -225,10 +225,10 @@ GeometryFlowSetup GeometryFlowSetup::from_config(const core::Section& root) {
   // after 100 iterations. JET: SIMPLEC with linear-upwind, the turbulence equations relaxed by 0.9
   // and the momentum solved with DILU-preconditioned BiCGStab: from rest to 1e-4 in 546 iterations
   // against SIMPLE 0.7/0.3's 1199 (SIMPLEC's divergence in the nozzle contraction was a missing
-  // non-orthogonal term, fixed; docs/validation.md §7 "Solver speed"); the start-up below stays
-  // (without it SIMPLEC diverged at iteration 8 near the outlet). HET, BET: SIMPLE (alpha_U 0.7,
-  // alpha_p 0.3) with linear-upwind (the turns and the recirculations are not grid-aligned), not
-  // re-tested with SIMPLEC.
+  // non-orthogonal term, fixed; docs/validation.md §7 "Solver speed"); the start-up below stays,
+  // shortened to 30 iterations (without it SIMPLEC diverged at iteration 6-8 in the tank). HET, BET: SIMPLE
+  // (alpha_U 0.7, alpha_p 0.3) with linear-upwind (the turns and the recirculations are not grid-aligned),
+  // not re-tested with SIMPLEC.
   const core::Section so = root.section_or_empty("solver");
   SimpleControls& c = s.controls;
   const bool duct = is_duct(s.kind), jet = s.kind == GeometryKind::jet;
@@ -258,7 +258,14 @@ GeometryFlowSetup GeometryFlowSetup::from_config(const core::Section& root) {
   c.tolerance = so.get_positive_or("tolerance", 1e-4);
   c.transposed_stress = so.get_bool_or("transposed_stress", c.transposed_stress);
   s.allow_unconverged = so.get_bool_or("allow_unconverged", false);
-  s.startup_iterations = static_cast<int>(so.get_int_or("startup_iterations", duct ? 0 : 100));
+  // JET with SIMPLEC: 30 start-up iterations (the outlet is inlet-outlet, below). At 0.7 x the
+  // factors the jet front hardly moves (peak soil shear 0.1 Pa after 100 iterations), so 100 of
+  // them only delayed it: 546 -> 509 iterations on the default JET, 385 -> 346 on the scour demo's
+  // mesh, 393 -> 326 at refinement 0.6, the same peaks (docs/validation.md §7 "Solver speed").
+  // Without a start-up SIMPLEC diverged at iteration 6 (in the tank), with it or without the
+  // inlet-outlet outlet.
+  const int startup_default = duct ? 0 : (jet && c.consistent ? 30 : 100);
+  s.startup_iterations = static_cast<int>(so.get_int_or("startup_iterations", startup_default));
   if (s.startup_iterations < 0)
     throw so.error("startup_iterations", fmt::format("{}", s.startup_iterations), ">= 0 iterations");
   s.startup_relaxation = so.get_in_range_or("startup_relaxation", 0.05, 1.0, 0.7);
@@ -273,6 +280,7 @@ GeometryFlowSetup GeometryFlowSetup::from_config(const core::Section& root) {
     fb.alpha_p = so.has("alpha_p") ? c.alpha_p : 0.3;
     fb.u_solver.preconditioner = SimpleControls{}.u_solver.preconditioner;
     s.fallback_turbulence_alpha = t.has("alpha") ? s.turbulence.alpha : TurbulenceOptions{}.alpha;
+    s.fallback_startup_iterations = so.has("startup_iterations") ? s.startup_iterations : 100;
   }
   return s;
 }
@@ -366,6 +374,11 @@ GeometryFlow::GeometryFlow(const GeometryFlowSetup& setup) : setup_(setup) {
     fl.set_velocity_inlet("inlet", Vec3{sign * Ub, 0, 0});
   }
   fl.set_pressure_outlet("outlet", 0.0);
+  // JET: the outlet (the top of the tank) lets water out freely but nothing in: where the flux
+  // enters, U is fixed at rest (OpenFOAM inletOutlet). With a zero-gradient velocity there, inflow
+  // at the outlet grew from 6e-5 to 1.2e-3 m^3/s in two iterations before SIMPLEC diverged there
+  // (docs/validation.md §7). The converged JET has no inflow at the outlet: the same solution.
+  if (kind == GeometryKind::jet) fl.U.set_inlet_outlet("outlet", Vec3{});
 
   // ---- initial fields: ducts and the HET hole start at their mean velocity, the tanks at rest ----
   const auto& C = mesh_->cell_centres();
@@ -437,6 +450,7 @@ GeometryFlowResult GeometryFlow::solve(const std::function<void(const ResidualRe
     setup_.controls = setup_.fallback_controls;
     setup_.turbulence.alpha = setup_.fallback_turbulence_alpha;
     turbulence_->set_relaxation(setup_.fallback_turbulence_alpha);
+    setup_.startup_iterations = setup_.fallback_startup_iterations;
     setup_.simple_fallback = false;
     if (!diverged) return r;
     reset();

@@ -77,7 +77,8 @@ struct GeometryFlowSetup {
   SimpleControls controls;
   bool allow_unconverged = false;
   /// Cold start: this many iterations with the relaxation factors times startup_relaxation
-  /// ([solver] startup_iterations: 100 for JET/HET/BET, 0 for ducts; startup_relaxation 0.7).
+  /// ([solver] startup_iterations: 30 for the JET with SIMPLEC, 100 for JET (SIMPLE), HET, BET,
+  /// 0 for ducts; startup_relaxation 0.7).
   int startup_iterations = 0;
   double startup_relaxation = 0.7;
   /// JET with the SIMPLEC default ([solver] consistent not given): SIMPLEC runs the first solve
@@ -88,6 +89,7 @@ struct GeometryFlowSetup {
   bool simple_fallback = false;
   SimpleControls fallback_controls;
   double fallback_turbulence_alpha = 0.7;
+  int fallback_startup_iterations = 100;  ///< the fallback's start-up (100 unless given)
 
   /// Reads [geometry], [fluid], [flow], [turbulence], [boundary], [mesh], [solver] of `root`.
   static GeometryFlowSetup from_config(const core::Section& root);

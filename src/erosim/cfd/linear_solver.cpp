@@ -1,7 +1,5 @@
 #include "erosim/cfd/linear_solver.hpp"
 
-#include <omp.h>
-
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
@@ -14,13 +12,22 @@ namespace {
 constexpr double small = 1e-20;    // OpenFOAM SMALL: guards divisions
 constexpr double vsmall = 1e-300;  // OpenFOAM VSMALL: breakdown of BiCGStab
 constexpr int max_blocks = 64;
+// Below this many rows the linear algebra runs as one block on one thread: a vector operation on
+// the 21 145-cell JET takes 10-20 us, about what waking a second thread costs (libgomp with
+// OMP_WAIT_POLICY=passive, or a busy machine), so threading it made two threads slower than one.
+constexpr int parallel_rows = 32768;
+// Rows per block above that (at least two blocks, at most max_blocks).
+constexpr int rows_per_block = 16384;
 
-// Rows cut into B contiguous blocks: one per thread for problems large enough to pay for the
-// threads, one otherwise. Every threaded loop and reduction runs over these blocks, so the result
-// depends on B (the thread count) but not on the scheduling.
+// Rows cut into B contiguous blocks, B a function of the row count alone: every threaded loop and
+// reduction runs over these blocks and adds the per-block partial sums in block order, and the
+// block DILU drops the same couplings, whatever the number of threads. So a solve gives bitwise
+// the same result on any thread count (a thread-dependent B made the JET's SIMPLEC take a different
+// path on two threads, diverge at iteration 40 and fall back to SIMPLE: docs/validation.md §7).
 struct Blocks {
   int n = 0, B = 1;
-  Blocks(int n_, int threads) : n(n_), B(std::clamp(std::min(threads, n_ / 2048), 1, max_blocks)) {}
+  explicit Blocks(int n_)
+      : n(n_), B(n_ < parallel_rows ? 1 : std::clamp(n_ / rows_per_block, 2, max_blocks)) {}
   int lo(int b) const { return static_cast<int>(static_cast<long long>(n) * b / B); }
 };
 
@@ -197,13 +204,12 @@ class Dilu final : public Preconditioner {
 // coarsest level (< 64 rows) is solved directly. Sequential (Gauss-Seidel), so deterministic.
 class Amg final : public Preconditioner {
   struct Level {
-    SparseMatrix A;
+    const SparseMatrix* A = nullptr;  // the fine matrix, or a Galerkin product of galerkin_
     std::vector<double> rD;
     std::vector<int> agg;  // fine row -> coarse row (empty on the coarsest level)
     mutable std::vector<double> r, e, rc, ec;
   };
   std::vector<Level> levels_;
-  const SparseMatrix* fine_ = nullptr;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> coarse_;
   bool coarse_ok_ = false;
 
@@ -239,46 +245,76 @@ class Amg final : public Preconditioner {
     }
     return agg;
   }
-  // Coarse matrix P^T A P: row I sums the rows of aggregate I with their columns mapped to
-  // aggregates. A row-by-row merge (no triplet sort); duplicates are added in the order of the fine
-  // rows and their entries, the order setFromTriplets adds them in, so the sums are the same bits.
-  static SparseMatrix galerkin(const SparseMatrix& A, const std::vector<int>& agg, int nc) {
-    const int n = static_cast<int>(A.rows());
-    const int* rp = A.outerIndexPtr();
-    const int* ci = A.innerIndexPtr();
-    const double* v = A.valuePtr();
-    std::vector<int> start(static_cast<std::size_t>(nc) + 1, 0), rows(n);
-    for (int i = 0; i < n; ++i) ++start[agg[i] + 1];
-    for (int I = 0; I < nc; ++I) start[I + 1] += start[I];
-    {
-      std::vector<int> pos(start.begin(), start.end() - 1);
-      for (int i = 0; i < n; ++i) rows[pos[agg[i]]++] = i;
+  // Coarse matrix P^T A P of one pairwise aggregation: row I sums the rows of aggregate I with
+  // their columns mapped to aggregates. build() makes the coarse pattern and, for every fine entry,
+  // the coarse entry it adds to; refill() sums the values, the fine entries in the order of the
+  // fine rows and their entries (the order setFromTriplets adds duplicates in).
+  struct Galerkin {
+    std::vector<int> agg, fine_outer, fine_inner;  // what the structure was built for
+    std::vector<int> rows, start;                  // fine rows grouped by aggregate, in increasing order
+    std::vector<int> dest;                         // fine entry -> coarse entry
+    std::vector<char> first;                       // the first fine entry that adds to its coarse entry
+    SparseMatrix Ac;
+
+    bool same_pattern(const SparseMatrix& A) const {
+      const auto n = static_cast<std::size_t>(A.rows()), nnz = static_cast<std::size_t>(A.nonZeros());
+      return fine_outer.size() == n + 1 && fine_inner.size() == nnz &&
+             std::equal(fine_outer.begin(), fine_outer.end(), A.outerIndexPtr()) &&
+             std::equal(fine_inner.begin(), fine_inner.end(), A.innerIndexPtr());
     }
-    std::vector<double> acc(nc, 0.0);
-    std::vector<int> mark(nc, -1), cols, crp(static_cast<std::size_t>(nc) + 1, 0), cci;
-    std::vector<double> cv;
-    cci.reserve(A.nonZeros()), cv.reserve(A.nonZeros());
-    for (int I = 0; I < nc; ++I) {
-      cols.clear();
-      for (int q = start[I]; q < start[I + 1]; ++q) {
-        const int i = rows[q];
-        for (int k = rp[i]; k < rp[i + 1]; ++k) {
-          const int J = agg[ci[k]];
-          if (mark[J] != I) {
-            mark[J] = I, acc[J] = v[k];
-            cols.push_back(J);
-          } else {
-            acc[J] += v[k];
-          }
-        }
+    void refill(const SparseMatrix& A) {
+      const double* v = A.valuePtr();
+      const int* rp = A.outerIndexPtr();
+      double* cv = Ac.valuePtr();
+      for (int i : rows)
+        for (int k = rp[i]; k < rp[i + 1]; ++k) cv[dest[k]] = first[k] ? v[k] : cv[dest[k]] + v[k];
+    }
+    void build(const SparseMatrix& A, const std::vector<int>& a, int nc) {
+      const int n = static_cast<int>(A.rows());
+      const int nnz = static_cast<int>(A.nonZeros());
+      const int* rp = A.outerIndexPtr();
+      const int* ci = A.innerIndexPtr();
+      agg = a;
+      fine_outer.assign(rp, rp + n + 1);
+      fine_inner.assign(ci, ci + nnz);
+      start.assign(static_cast<std::size_t>(nc) + 1, 0);
+      rows.resize(n);
+      for (int i = 0; i < n; ++i) ++start[a[i] + 1];
+      for (int I = 0; I < nc; ++I) start[I + 1] += start[I];
+      {
+        std::vector<int> pos(start.begin(), start.end() - 1);
+        for (int i = 0; i < n; ++i) rows[pos[a[i]]++] = i;
       }
-      std::sort(cols.begin(), cols.end());
-      for (int J : cols) cci.push_back(J), cv.push_back(acc[J]);
-      crp[I + 1] = static_cast<int>(cci.size());
+      // Coarse pattern row by row: the distinct aggregates of the columns, sorted.
+      std::vector<int> mark(nc, -1), cols, crp(static_cast<std::size_t>(nc) + 1, 0), cci;
+      cci.reserve(nnz);
+      for (int I = 0; I < nc; ++I) {
+        cols.clear();
+        for (int q = start[I]; q < start[I + 1]; ++q)
+          for (int k = rp[rows[q]]; k < rp[rows[q] + 1]; ++k)
+            if (mark[a[ci[k]]] != I) mark[a[ci[k]]] = I, cols.push_back(a[ci[k]]);
+        std::sort(cols.begin(), cols.end());
+        cci.insert(cci.end(), cols.begin(), cols.end());
+        crp[I + 1] = static_cast<int>(cci.size());
+      }
+      std::vector<double> zeros(cci.size(), 0.0);
+      Ac = SparseMatrix(Eigen::Map<const SparseMatrix>(nc, nc, static_cast<int>(cci.size()), crp.data(),
+                                                       cci.data(), zeros.data()));
+      // Fine entry -> coarse entry (binary search in the sorted coarse row), first additions.
+      dest.resize(nnz);
+      first.assign(nnz, 0);
+      std::fill(mark.begin(), mark.end(), -1);
+      for (int I = 0; I < nc; ++I)
+        for (int q = start[I]; q < start[I + 1]; ++q)
+          for (int k = rp[rows[q]]; k < rp[rows[q] + 1]; ++k) {
+            const int J = a[ci[k]];
+            dest[k] = static_cast<int>(std::lower_bound(cci.begin() + crp[I], cci.begin() + crp[I + 1], J) -
+                                       cci.begin());
+            if (mark[J] != I) mark[J] = I, first[k] = 1;
+          }
     }
-    return SparseMatrix(Eigen::Map<const SparseMatrix>(nc, nc, static_cast<int>(cci.size()), crp.data(),
-                                                       cci.data(), cv.data()));
-  }
+  };
+  std::vector<std::unique_ptr<Galerkin>> galerkin_;  // two per level: the double pairwise step
   static void diag_inverse(const SparseMatrix& A, std::vector<double>& rD) {
     const int n = static_cast<int>(A.rows());
     rD.assign(n, 1.0);
@@ -303,7 +339,7 @@ class Amg final : public Preconditioner {
   }
   void cycle(std::size_t l, const double* r, double* e) const {
     const Level& L = levels_[l];
-    const SparseMatrix& A = l == 0 ? *fine_ : L.A;
+    const SparseMatrix& A = *L.A;
     const int n = static_cast<int>(A.rows());
     if (L.agg.empty()) {  // coarsest
       if (coarse_ok_) {
@@ -319,7 +355,7 @@ class Amg final : public Preconditioner {
     gauss_seidel(A, L.rD, r, e, true);
     spmv_rows(A, e, L.r.data(), 0, n);
     const Level& C = levels_[l + 1];
-    const int nc = static_cast<int>(C.A.rows());
+    const int nc = static_cast<int>(C.A->rows());
     std::fill(L.rc.begin(), L.rc.end(), 0.0);
     for (int i = 0; i < n; ++i) L.rc[L.agg[i]] += r[i] - L.r[i];
     L.ec.resize(nc);
@@ -329,20 +365,39 @@ class Amg final : public Preconditioner {
   }
 
  public:
+  // The aggregates are made from the first matrix of a sparsity pattern and kept while the pattern
+  // stays (OpenFOAM's GAMG keeps its agglomeration too): each set-up then only sums the coarse
+  // values again. Pairing every matrix afresh gave other aggregates almost every time on the JET
+  // (the strongest couplings nearly tie), so the pairing and the coarse patterns were rebuilt at
+  // every pressure solve (5 % of the run).
   void setup(const SparseMatrix& A, const Blocks&) override {
-    fine_ = &A;
+    const bool keep = !galerkin_.empty() && galerkin_[0]->same_pattern(A);
     levels_.clear();
     levels_.emplace_back();
+    levels_[0].A = &A;
     diag_inverse(A, levels_[0].rD);
     const SparseMatrix* cur = &A;
+    std::size_t stage = 0;
+    // One pairwise aggregation of M (kept, or paired afresh) and its Galerkin product.
+    auto product = [&](const SparseMatrix& M) -> Galerkin& {
+      if (!keep) {
+        galerkin_.resize(stage);
+        galerkin_.push_back(std::make_unique<Galerkin>());
+        int nc = 0;
+        const std::vector<int> a = pair(M, nullptr, nc);
+        galerkin_[stage]->build(M, a, nc);
+      }
+      Galerkin& G = *galerkin_[stage++];
+      G.refill(M);
+      return G;
+    };
     while (cur->rows() > 64 && levels_.size() < 30) {
-      int n1 = 0, n2 = 0;
-      const std::vector<int> a1 = pair(*cur, nullptr, n1);
-      const SparseMatrix A1 = galerkin(*cur, a1, n1);
-      const std::vector<int> a2 = pair(A1, nullptr, n2);
+      const Galerkin& G1 = product(*cur);
+      const Galerkin& G2 = product(G1.Ac);
+      const auto n2 = G2.Ac.rows();
       Level& L = levels_.back();
-      L.agg.resize(a1.size());
-      for (std::size_t i = 0; i < a1.size(); ++i) L.agg[i] = a2[a1[i]];
+      L.agg.resize(G1.agg.size());
+      for (std::size_t i = 0; i < G1.agg.size(); ++i) L.agg[i] = G2.agg[G1.agg[i]];
       L.r.resize(cur->rows());
       L.rc.resize(n2);
       if (n2 >= cur->rows()) {  // no coarsening possible
@@ -350,13 +405,12 @@ class Amg final : public Preconditioner {
         break;
       }
       Level next;
-      next.A = galerkin(A1, a2, n2);
-      diag_inverse(next.A, next.rD);
+      next.A = &G2.Ac;
+      diag_inverse(*next.A, next.rD);
       levels_.push_back(std::move(next));
-      cur = &levels_.back().A;
+      cur = levels_.back().A;
     }
-    const SparseMatrix& Ac = levels_.size() == 1 ? A : levels_.back().A;
-    coarse_.compute(Eigen::SparseMatrix<double>(Ac));
+    coarse_.compute(Eigen::SparseMatrix<double>(*levels_.back().A));
     coarse_ok_ = coarse_.info() == Eigen::Success;
   }
   void apply(const SparseMatrix&, const double* r, double* w, const Blocks&) const override {
@@ -404,11 +458,12 @@ class Krylov : public LinearSolver {
 class Pcg final : public Krylov {
  public:
   using Krylov::Krylov;
+  std::unique_ptr<LinearSolver> make_sibling() const override { return std::make_unique<Pcg>(c_); }
   SolverPerformance solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                           double factor) const override {
     SolverPerformance perf;
     const int n = static_cast<int>(b.size());
-    const Blocks bl(n, omp_get_max_threads());
+    const Blocks bl(n);
     work_.resize(3 * static_cast<std::size_t>(n));
     double *r = work_.data(), *w = r + n, *p = w + n;
     if (!start(A, b, x, factor, perf, r, w, bl)) return perf;
@@ -458,11 +513,12 @@ class Pcg final : public Krylov {
 class Bicgstab final : public Krylov {
  public:
   using Krylov::Krylov;
+  std::unique_ptr<LinearSolver> make_sibling() const override { return std::make_unique<Bicgstab>(c_); }
   SolverPerformance solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                           double factor) const override {
     SolverPerformance perf;
     const int n = static_cast<int>(b.size());
-    const Blocks bl(n, omp_get_max_threads());
+    const Blocks bl(n);
     work_.resize(8 * static_cast<std::size_t>(n));
     double *r = work_.data(), *y = r + n, *r0 = y + n, *p = r0 + n, *Ay = p + n, *s = Ay + n, *z = s + n,
            *t = z + n;
@@ -547,20 +603,27 @@ class Bicgstab final : public Krylov {
 
 }  // namespace
 
+const LinearSolver& LinearSolver::sibling(int k) const {
+  if (k <= 0) return *this;
+  auto& s = siblings_[static_cast<std::size_t>(std::min(k, 2) - 1)];
+  if (!s) s = make_sibling();
+  return *s;
+}
+
 namespace linalg {
 void multiply(const SparseMatrix& A, const double* x, double* y) {
-  const Blocks bl(static_cast<int>(A.rows()), omp_get_max_threads());
+  const Blocks bl(static_cast<int>(A.rows()));
   for_blocks(bl, [&](int lo, int hi) { spmv_rows(A, x, y, lo, hi); });
 }
 double dot(const double* a, const double* b, int n) {
-  return reduce(Blocks(n, omp_get_max_threads()), [&](int lo, int hi) {
+  return reduce(Blocks(n), [&](int lo, int hi) {
     double s = 0;
     for (int i = lo; i < hi; ++i) s += a[i] * b[i];
     return s;
   });
 }
 double sum_abs(const double* a, int n) {
-  return reduce(Blocks(n, omp_get_max_threads()), [&](int lo, int hi) {
+  return reduce(Blocks(n), [&](int lo, int hi) {
     double s = 0;
     for (int i = lo; i < hi; ++i) s += std::abs(a[i]);
     return s;
@@ -572,7 +635,7 @@ double norm_factor(const SparseMatrix& A, const Eigen::VectorXd& b, const Eigen:
   const int n = static_cast<int>(x.size());
   std::vector<double> Ax(n);
   linalg::multiply(A, x.data(), Ax.data());
-  return norm_factor_impl(A, b.data(), x.data(), Ax.data(), Blocks(n, omp_get_max_threads()));
+  return norm_factor_impl(A, b.data(), x.data(), Ax.data(), Blocks(n));
 }
 
 double normalised_residual(const SparseMatrix& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x,

@@ -8,15 +8,17 @@
 // matrix; preconditioners:
 //   dic / dilu  OpenFOAM's diagonal incomplete Cholesky / LU: M = (D + L) D^-1 (D + U) with only
 //               the diagonal D modified, D_i = a_ii - sum_{j<i} a_ij a_ji / D_j (no fill). With
-//               several OpenMP threads it is applied block-wise (block Jacobi: the rows are cut
-//               into one contiguous block per thread and couplings between blocks are dropped),
-//               which keeps the result deterministic for a given thread count and identical to
-//               the sequential DIC on one thread.
+//               32 768 rows or more it is applied block-wise (block Jacobi: the rows are cut
+//               into contiguous blocks of about 16 384 and couplings between blocks are dropped);
+//               below that it is the sequential DIC / DILU.
 //   diagonal    Jacobi.
-// SpMV, dot products and norms are threaded with fixed-order reductions (per-thread partial sums
-// over static blocks, added in thread order), so a run is bitwise reproducible for a given thread
-// count. "ic" and "ilut" (the former Eigen names) are aliases of dic and dilu.
+// SpMV, dot products and norms run over the same blocks with fixed-order reductions (per-block
+// partial sums added in block order). The blocks depend on the row count alone, so a solve gives
+// bitwise the same result on any number of threads; below 32 768 rows everything is sequential
+// (a parallel region costs more than it saves there). "ic" and "ilut" (the former Eigen names) are
+// aliases of dic and dilu.
 #include <Eigen/Core>
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -56,6 +58,27 @@ class LinearSolver {
   /// Solve A x = b starting from x; `factor` as for normalised_residual.
   virtual SolverPerformance solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                                   double factor = 0) const = 0;
+  /// Solver k (0..2) of a set with the same controls and separate work arrays and
+  /// preconditioners, for solving the components of a vector equation on separate threads: 0 is
+  /// this solver, 1 and 2 are made on first use (call it before entering the parallel region) and
+  /// kept, so the iterations allocate nothing.
+  const LinearSolver& sibling(int k) const;
+
+  /// The caller's system A x = b (FvMatrix::solve fills it), kept with the solver between solves so
+  /// that the matrix is not allocated and its pattern copied at every solve.
+  struct System {
+    SparseMatrix A;
+    Eigen::VectorXd b, x;
+    std::uint64_t pattern_id = 0;  ///< FvMesh::pattern_id() of A's pattern (0: none yet)
+  };
+  System& system() const { return system_; }
+
+ protected:
+  virtual std::unique_ptr<LinearSolver> make_sibling() const = 0;
+
+ private:
+  mutable std::array<std::unique_ptr<LinearSolver>, 2> siblings_;
+  mutable System system_;
 };
 
 /// "pcg" + "dic"|"diagonal" or "pbicgstab" + "dilu"|"diagonal" (aliases above); others are

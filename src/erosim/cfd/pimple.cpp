@@ -37,6 +37,7 @@ PimpleStepResult IncompressibleFlow::step(const PimpleControls& c) {
   LinearSolver* u_solver = solver_for(u_solver_, u_key_, c.u_solver);
   LinearSolver* p_solver = solver_for(p_solver_, p_key_, c.p_solver);
   LinearSolver* p_final = solver_for(p_final_solver_, p_final_key_, c.p_final_solver);
+  U.update_inlet_outlet(phi);  // inlet-outlet patches by the sign of the current flux
 
   // ---- fluid fraction on cells and faces (1 without the hook) ----
   std::vector<double> a(nc, 1.0), af(nf, 1.0);

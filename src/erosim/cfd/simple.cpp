@@ -88,6 +88,9 @@ ResidualRecord IncompressibleFlow::iterate(const SimpleControls& c, int iteratio
   if (!p_solver_ || pk != p_key_) p_solver_ = make_linear_solver(c.p_solver), p_key_ = pk;
   ResidualRecord rec;
   rec.iteration = iteration;
+  // Inlet-outlet velocity patches follow the sign of the current flux (OpenFOAM evaluates them
+  // when the momentum equation is assembled).
+  U.update_inlet_outlet(phi);
 
   // ---- momentum predictor ----
   const std::vector<double> nu_eff = nu_eff_faces();

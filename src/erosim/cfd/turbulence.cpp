@@ -16,6 +16,21 @@ double TurbulenceModel::y_plus(label f) const {
   return std::sqrt(tau) / (fv.mesh().delta_coeffs()[f] * flow_->nu());
 }
 
+double production_per_nu_t(Production p, double S2, double O2) {
+  // strain: S^2 = 2 S_ij S_ij; Kato & Launder (1993): S Omega = sqrt(2 S_ij S_ij) sqrt(2 W_ij W_ij).
+  return p == Production::kato_launder ? 2.0 * std::sqrt(std::max(S2, 0.0) * std::max(O2, 0.0)) : 2.0 * S2;
+}
+
+const std::vector<std::string>& production_names() {
+  static const std::vector<std::string> names = {"strain", "kato_launder"};
+  return names;
+}
+
+Production read_production(const core::Section& turbulence) {
+  const std::string p = turbulence.get_choice_or("production", production_names(), "strain");
+  return p == "kato_launder" ? Production::kato_launder : Production::strain;
+}
+
 Laminar::Laminar(IncompressibleFlow& flow) : TurbulenceModel(flow) {
   std::fill(flow.nu_t.begin(), flow.nu_t.end(), 0.0);
   std::fill(flow.nu_t_boundary.begin(), flow.nu_t_boundary.end(), 0.0);
@@ -92,12 +107,13 @@ double KEpsilonBase::correct() {
   const label nc = fv.n_cells(), ni = fv.n_internal(), nf = fv.n_faces();
   const double nu = fl.nu();
 
-  // G = nu_t 2 S_ij S_ij.
+  // G = nu_t 2 S_ij S_ij (strain) or nu_t S Omega (Kato-Launder).
   // The gradient of the U just corrected by the SIMPLE / PIMPLE iteration; cached, so the next
   // momentum equation reuses it.
   const StrainInvariants inv = strain_invariants(fl.grad_U());
   std::vector<double> G(nc);
-  for (label c = 0; c < nc; ++c) G[c] = fl.nu_t[c] * 2.0 * inv.S2[c];
+  for (label c = 0; c < nc; ++c)
+    G[c] = fl.nu_t[c] * production_per_nu_t(opt_.production, inv.S2[c], inv.O2[c]);
 
   // Wall treatment: shear, wall-face nu_t and production from the law of the wall; the wall-cell
   // epsilon from the equilibrium log layer blended with the viscous sublayer (binomial2).
@@ -181,6 +197,14 @@ const std::vector<core::ParamSpec> roughness_params = {
     {"roughness_height_mm", "mm", "0", ">= 0", "equivalent sand-grain roughness k_s of the walls"},
     {"roughness_constant", "-", "0.327", "> 0",
      "C_s of the roughness function (E/30: Nikuradse's k_s = 30 z0; OpenFOAM/Fluent use 0.5)"}};
+// The k-epsilon models also take the production form.
+const std::vector<core::ParamSpec> k_epsilon_params = [] {
+  std::vector<core::ParamSpec> p = roughness_params;
+  p.push_back({"production", "-", "strain", "strain | kato_launder",
+               "k production: nu_t S^2 (strain) or nu_t S Omega (Kato & Launder 1993: none in irrotational "
+               "strain, e.g. at a stagnation point)"});
+  return p;
+}();
 }  // namespace
 
 const TurbulenceModelRegistry& turbulence_models() {
@@ -190,27 +214,28 @@ const TurbulenceModelRegistry& turbulence_models() {
            .doc = "No turbulence model: nu_t = 0, wall shear from the viscous stress of the wall cell.",
            .params = {}},
           [](IncompressibleFlow& flow, const TurbulenceOptions&) { return std::make_unique<Laminar>(flow); });
-    r.add(
-        {.name = "k_epsilon",
-         .doc = "Standard k-epsilon (C_mu 0.09, C1 1.44, C2 1.92, sigma_k 1.0, sigma_eps 1.3) with "
-                "Spalding's all-y+ wall function, a two-layer near-wall zone (Re_y < 200), the log-law "
-                "roughness function (smooth k_s+ < 2.25, fully rough > 90) and equilibrium wall-cell "
-                "epsilon and production. First cell at y+ <= 2 or >= 50 (buffer layer: f 5-11 % high).",
-         .params = roughness_params,
-         .reference = "Launder & Spalding (1974) Comput. Methods Appl. Mech. Eng. 3:269; Spalding (1961) "
-                      "J. Appl. Mech. 28:455; Wolfshtein (1969) Int. J. Heat Mass Transfer 12:301; Cebeci & "
-                      "Bradshaw (1977) Momentum Transfer in Boundary "
-                      "Layers; OpenFOAM kEpsilon, nutUSpaldingWallFunction, nutkRoughWallFunction"},
-        [](IncompressibleFlow& flow, const TurbulenceOptions& o) {
-          return std::make_unique<KEpsilon>(flow, o);
-        });
+    r.add({.name = "k_epsilon",
+           .doc = "Standard k-epsilon (C_mu 0.09, C1 1.44, C2 1.92, sigma_k 1.0, sigma_eps 1.3) with "
+                  "Spalding's all-y+ wall function, a two-layer near-wall zone (Re_y < 200), the log-law "
+                  "roughness function (smooth k_s+ < 2.25, fully rough > 90) and equilibrium wall-cell "
+                  "epsilon and production. First cell at y+ <= 2 or >= 50 (buffer layer: f 5-11 % high).",
+           .params = k_epsilon_params,
+           .reference =
+               "Launder & Spalding (1974) Comput. Methods Appl. Mech. Eng. 3:269; Kato & Launder (1993) "
+               "Proc. 9th Symp. Turbulent Shear Flows 10.4; Spalding (1961) "
+               "J. Appl. Mech. 28:455; Wolfshtein (1969) Int. J. Heat Mass Transfer 12:301; Cebeci & "
+               "Bradshaw (1977) Momentum Transfer in Boundary "
+               "Layers; OpenFOAM kEpsilon, nutUSpaldingWallFunction, nutkRoughWallFunction"},
+          [](IncompressibleFlow& flow, const TurbulenceOptions& o) {
+            return std::make_unique<KEpsilon>(flow, o);
+          });
     r.add(
         {.name = "realizable_k_epsilon",
          .doc = "Realizable k-epsilon (Shih et al. 1995: C_mu = 1/(A0 + A_s U* k/eps) from the strain and "
                 "rotation invariants, A0 4.0, eps equation C1 = max(0.43, eta/(eta+5)) S eps - C2 "
                 "eps^2/(k + sqrt(nu eps)), C2 1.9, sigma_k 1.0, sigma_eps 1.2; as OpenFOAM realizableKE) "
                 "with the wall treatment, two-layer zone and roughness function of k_epsilon.",
-         .params = roughness_params,
+         .params = k_epsilon_params,
          .reference = "Shih, Liou, Shabbir, Yang & Zhu (1995) Comput. Fluids 24:227; OpenFOAM realizableKE; "
                       "wall treatment as k_epsilon"},
         [](IncompressibleFlow& flow, const TurbulenceOptions& o) {

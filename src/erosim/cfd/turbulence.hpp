@@ -47,6 +47,18 @@
 //    -> u_tau^3 / (kappa y) in the log layer (the log-law G of OpenFOAM), 0 in the sublayer.
 // kappa 0.41, E 9.8 (B = ln(E)/kappa = 5.57; OpenFOAM's defaults).
 //
+// Production (TurbulenceOptions::production, [turbulence] production): `strain` is the G above,
+// nu_t S^2 with S = sqrt(2 S_ij S_ij). `kato_launder` (Kato & Launder 1993, "The modelling of
+// turbulent flow around stationary and vibrating square cylinders", Proc. 9th Symp. Turbulent Shear
+// Flows, Kyoto, 10.4.1-6) replaces one S by the vorticity magnitude Omega = sqrt(2 W_ij W_ij):
+//   G = nu_t S Omega.
+// In simple shear S = Omega (no change: the log layer, the pipe and the channel are untouched); in
+// irrotational strain, as on the axis of a jet decelerating onto a wall, Omega = 0 and G = 0, which
+// removes the linear eddy-viscosity model's spurious k production at stagnation points (the
+// textbook cause of its over-predicted impingement heat transfer and wall shear). The modified G
+// enters both the k equation and the eps source C1 G eps/k (the realizable model's eps source uses
+// S, so there only the k equation changes); the wall cells keep the wall law's G.
+//
 // Two-layer near-wall zone (TurbulenceOptions::two_layer; Wolfshtein 1969, Int. J. Heat Mass
 // Transfer 12:301, with Chen & Patel 1988, AIAA J. 26:641; Fluent's "enhanced wall treatment"):
 // the high-Re k-epsilon gives far too much nu_t in the buffer layer, so with y+ of the wall cell
@@ -112,9 +124,26 @@
 #include "erosim/cfd/simple.hpp"
 #include "erosim/cfd/turbulence_common.hpp"
 #include "erosim/cfd/wall_treatment.hpp"
+#include "erosim/core/config.hpp"
 #include "erosim/core/registry.hpp"
 
 namespace erosim::cfd {
+
+/// Production of turbulent kinetic energy in the k-epsilon models (TurbulenceOptions::production,
+/// case key [turbulence] production).
+enum class Production {
+  strain,        ///< G = nu_t S^2 (Launder & Spalding 1974), S = sqrt(2 S_ij S_ij)
+  kato_launder,  ///< G = nu_t S Omega (Kato & Launder 1993), Omega = sqrt(2 W_ij W_ij)
+};
+
+/// G / nu_t for S2 = S_ij S_ij and O2 = W_ij W_ij: 2 S2 (strain) or 2 sqrt(S2 O2) (Kato-Launder).
+/// In pure shear S = Omega and both agree; in irrotational strain Kato-Launder gives zero.
+double production_per_nu_t(Production p, double S2, double O2);
+/// The case names of Production, in enum order: "strain", "kato_launder".
+const std::vector<std::string>& production_names();
+/// `production` of a [turbulence] section ("strain" when absent); InputError naming the key and the
+/// valid names otherwise.
+Production read_production(const core::Section& turbulence);
 
 struct TurbulenceOptions {
   double roughness_height = 0.0;  ///< equivalent sand-grain roughness k_s of the walls (m)
@@ -127,6 +156,8 @@ struct TurbulenceOptions {
   /// Two-layer near-wall zone (k-epsilon models): where Re_y = sqrt(k) y / nu < 200 and off the
   /// wall cells, eps = k^{3/2}/l_eps and nu_t blended towards C_mu sqrt(k) l_mu (see KEpsilon).
   bool two_layer = true;
+  /// Production of k in the k-epsilon models (the SST keeps its limited strain production).
+  Production production = Production::strain;
   Convection convection = Convection::upwind;
   SolverControls solver{"pbicgstab", "diagonal", 1e-12, 0.1, 200};
   WallLawConstants wall_law() const {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -547,6 +548,159 @@ Mesh make_bet_mesh(const BetGeometry& g, const MeshControls& c, double first_cel
                                   {"rods", PatchType::wall},
                                   {"axis", PatchType::symmetry}});
   return bm.wedge(c.wedge_angle_deg * std::numbers::pi / 180.0);
+}
+
+namespace {
+/// A section curve (x, r) sampled densely from a function and parametrised by its arc length.
+class SampledCurve {
+ public:
+  /// A polyline as it is.
+  explicit SampledCurve(std::vector<std::array<double, 2>> pts) : pts_(std::move(pts)) {
+    if (pts_.size() < 2)
+      throw std::invalid_argument("bet_points_for_soil: a corner polyline of fewer than 2 points");
+    s_.assign(pts_.size(), 0.0);
+    for (std::size_t k = 1; k < pts_.size(); ++k)
+      s_[k] = s_[k - 1] + std::hypot(pts_[k][0] - pts_[k - 1][0], pts_[k][1] - pts_[k - 1][1]);
+  }
+  /// n + 1 samples of p(t), t in [0, 1].
+  template <class F>
+  SampledCurve(int n, F p) {
+    pts_.reserve(static_cast<std::size_t>(n) + 1);
+    s_.reserve(static_cast<std::size_t>(n) + 1);
+    for (int k = 0; k <= n; ++k) {
+      pts_.push_back(p(static_cast<double>(k) / n));
+      s_.push_back(k ? s_.back() + std::hypot(pts_[k][0] - pts_[k - 1][0], pts_[k][1] - pts_[k - 1][1])
+                     : 0.0);
+    }
+  }
+  double length() const { return s_.back(); }
+  /// The point at the fraction f of the arc length (0: start, 1: end).
+  std::array<double, 2> at(double f) const {
+    const double s = std::clamp(f, 0.0, 1.0) * s_.back();
+    if (!(s_.back() > 0)) return pts_.front();
+    const auto it = std::upper_bound(s_.begin(), s_.end(), s);
+    if (it == s_.end()) return pts_.back();
+    const std::size_t i = static_cast<std::size_t>(it - s_.begin()) - 1;
+    const double w = s_[i + 1] > s_[i] ? (s - s_[i]) / (s_[i + 1] - s_[i]) : 0.0;
+    return {pts_[i][0] + w * (pts_[i + 1][0] - pts_[i][0]), pts_[i][1] + w * (pts_[i + 1][1] - pts_[i][1])};
+  }
+
+ private:
+  std::vector<std::array<double, 2>> pts_;
+  std::vector<double> s_;
+};
+}  // namespace
+
+std::vector<Vec3> bet_points_for_soil(const BetGeometry& g, const Mesh& original, const BetSoilShape& shape) {
+  const double ro = 0.5 * g.rod_outer_diameter, Rb = 0.5 * g.borehole_diameter;
+  const double ram = 0.5 * (ro + Rb), hg = 0.5 * g.gap, top = g.gap + g.depth;
+  const double w = Rb - ram;             // corner block width (side column)
+  const double aB = hg / 3, aS = w / 3;  // wall layers carried unchanged
+  const double tol = 1e-9 * Rb;
+  const double dc = shape.corner_depth, ec = shape.corner_enlargement;
+  auto bad = [](const char* what, double v, const char* where, double at) {
+    return std::invalid_argument(fmt::format(
+        "bet_points_for_soil: {} {} m at {} = {} m (expected a finite value)", what, v, where, at));
+  };
+  if (!std::isfinite(dc)) throw bad("corner depth", dc, "the corner, r", Rb + ec);
+  if (!std::isfinite(ec)) throw bad("corner enlargement", ec, "the corner, x", -dc);
+  if (!(-dc < hg - aB) || !(Rb + ec > ram + aS))
+    throw std::invalid_argument(
+        fmt::format("bet_points_for_soil: the corner at (x, r) = ({}, {}) m is out of the corner block's "
+                    "reach (x < {} m, "
+                    "r > {} m)",
+                    -dc, Rb + ec, hg - aB, ram + aS));
+  auto depth = [&](double r) {
+    const double d = shape.depth(r);
+    if (!std::isfinite(d)) throw bad("bottom depth", d, "r", r);
+    return d;
+  };
+  auto enlargement = [&](double x) {
+    const double e = shape.enlargement(x);
+    if (!std::isfinite(e)) throw bad("side enlargement", e, "x", x);
+    return e;
+  };
+  // The corner block's soil: the bottom from r = ram to the corner, the side from the corner to
+  // x = hg, each sampled finely (the profiles are piecewise linear between the loop's boundary
+  // points; 2000 samples put the sampling error far below the volume correction's tolerance).
+  const double rc = Rb + ec, xc = -dc;
+  const bool polylines = !shape.corner_bottom.empty() || !shape.corner_side.empty();
+  const SampledCurve bottom =
+      polylines ? SampledCurve(shape.corner_bottom) : SampledCurve(2000, [&](double t) {
+        const double r = ram + t * (rc - ram);
+        return std::array<double, 2>{t < 1 ? -depth(r) : xc, r};
+      });
+  const SampledCurve side = polylines ? SampledCurve(shape.corner_side) : SampledCurve(2000, [&](double t) {
+    const double x = xc + t * (hg - xc);
+    return std::array<double, 2>{x, t > 0 ? Rb + enlargement(x) : rc};
+  });
+  const double d_ram = depth(ram), e_hg = enlargement(hg);
+  // Where along the corner block's two arcs its boundary points go: the original fractions
+  // ((r - ram) / w on the bottom, x / hg on the side), or, with a corner spacing, the same number
+  // of points graded geometrically from that spacing at the corner (uniform if it is too coarse
+  // for the count).
+  std::vector<double> r_nodes, x_nodes;
+  for (const Vec3& p : original.points()) {
+    const double r = std::hypot(p.y, p.z);
+    if (r >= ram - tol && r <= Rb + tol) r_nodes.push_back((r - ram) / w);
+    if (p.x >= -tol && p.x <= hg + tol) x_nodes.push_back(p.x / hg);
+  }
+  r_nodes = distinct(std::move(r_nodes), 1e-12);
+  x_nodes = distinct(std::move(x_nodes), 1e-12);
+  std::vector<double> r_to = r_nodes, x_to = x_nodes;
+  auto graded_from_corner = [&](std::size_t n_points, double length) {
+    const int n = static_cast<int>(n_points) - 1;
+    const double s = shape.corner_spacing;
+    const double ratio = s * n >= length ? 1.0 : expansion_for_first_cell(n, length, s);
+    return graded_positions(n, ratio);  // from the corner
+  };
+  if (shape.corner_spacing > 0 && r_nodes.size() >= 2 && x_nodes.size() >= 2) {
+    const std::vector<double> tb = graded_from_corner(r_nodes.size(), bottom.length());
+    for (std::size_t k = 0; k < r_to.size(); ++k) r_to[k] = 1 - tb[r_to.size() - 1 - k];
+    x_to = graded_from_corner(x_nodes.size(), side.length());
+  }
+  auto wB = [&](double x) { return x <= aB ? 1.0 : std::max(0.0, (hg - x) / (hg - aB)); };
+  auto wS = [&](double u) { return u <= aS ? 1.0 : std::max(0.0, (w - u) / (w - aS)); };
+
+  std::vector<Vec3> pts = original.points();
+  for (Vec3& p : pts) {
+    const double r0 = std::hypot(p.y, p.z), x0 = p.x;
+    double x = x0, r = r0;
+    if (x0 <= hg + tol && r0 <= ram + tol) {
+      // under the bore and the rods: the JET's construction (columns of constant r)
+      x = x0 - depth(r0) * wB(x0);
+    } else if (x0 >= hg - tol && r0 >= ram - tol && x0 <= top + tol) {
+      // up the side: the HET's (rows of constant x)
+      r = r0 + enlargement(x0) * wS(Rb - r0);
+    } else if (x0 < hg && r0 > ram) {
+      // the corner block: original distances from the side (u) and from the bottom (v)
+      const double u = std::max(0.0, Rb - r0), v = std::max(0.0, x0);
+      const auto B = bottom.at(map_nodes(r_nodes, r_to, (r0 - ram) / w));  // this column's bottom point
+      const auto S = side.at(map_nodes(x_nodes, x_to, v / hg));            // this row's side point
+      // Q_B: the column displaced with its bottom point (along the layer) and its top point (x = hg,
+      // moved along r by the side's construction) above it
+      const double wb = wB(v), top_dr = e_hg * wS(u);
+      const double qbx = x0 + wb * B[0], qbr = r0 + wb * (B[1] - r0) + (1 - wb) * top_dr;
+      // Q_S: the row displaced with its side point and its inner point (r = ram, moved along x by
+      // the bottom's construction) inside it
+      const double ws = wS(u), in_dx = -d_ram * wB(v);
+      const double qsx = x0 + ws * (S[0] - x0) + (1 - ws) * in_dx, qsr = r0 + ws * (S[1] - Rb);
+      const double A = std::pow(v * (1 - u / w), 2), Bq = std::pow(u * (1 - v / hg), 2);
+      const double omega = A + Bq > 0 ? A / (A + Bq) : 0.5;
+      x = (1 - omega) * qbx + omega * qsx;
+      r = (1 - omega) * qbr + omega * qsr;
+    }
+    p.x = x;
+    if (r0 > 0) p.y *= r / r0, p.z *= r / r0;
+  }
+  return pts;
+}
+
+Mesh make_bet_mesh(const BetGeometry& g, const MeshControls& c, double first_cell,
+                   const BetSoilShape& shape) {
+  Mesh m = make_bet_mesh(g, c, first_cell);
+  m.move_points(bet_points_for_soil(g, m, shape));
+  return m;
 }
 
 BetSoilFaces split_bet_soil(const Mesh& m) {

@@ -7,6 +7,7 @@
 // Axisymmetric geometries (pipe, HET, JET, BET) are one-cell wedges about the x axis (x along the
 // axis, y the radius); the channel and the EFA section are planar 2D meshes (x along the flow, y
 // across); the 3D EFA is hexahedral (x along the flow, y across the width, z up).
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -170,6 +171,58 @@ struct BetGeometry {                 ///< [geometry] kind = "bet" (Briaud's Bore
 /// radius < r < borehole radius); `rods` the rod tip and rod walls; `soil` the borehole bottom
 /// (x = 0) and side (r = borehole radius), one patch - split it with split_bet_soil.
 Mesh make_bet_mesh(const BetGeometry& g, const MeshControls& c, double first_cell);
+
+/// The eroded BET soil boundary in the section (the scour loop's block-mesh regeneration, SPEC §6):
+/// the bottom at x = -depth(r) from the axis out to the corner, the side at r = Rb + enlargement(x)
+/// from the corner up to the top (Rb the borehole radius), joined at the corner (where the bottom
+/// meets the side) at x = -corner_depth, r = Rb + corner_enlargement. depth is called for
+/// 0 <= r <= Rb + corner_enlargement, enlargement for -corner_depth <= x <= gap + depth; both
+/// should meet the corner values at the corner.
+struct BetSoilShape {
+  double corner_depth = 0;                    ///< m below the original bottom
+  double corner_enlargement = 0;              ///< m beyond the borehole radius
+  std::function<double(double)> depth;        ///< bottom depth (m) at radius r
+  std::function<double(double)> enlargement;  ///< side (radius) enlargement (m) at height x
+  /// Spacing (m) of the boundary points next to the corner along the eroded boundary: 0 keeps the
+  /// original mesh's distribution (the bottom's and the side's wall grading meet at the corner,
+  /// points a first cell apart); > 0 grades the corner block's bottom and side points
+  /// geometrically from this spacing at the corner (the cells' heights off the walls stay).
+  double corner_spacing = 0;
+  /// Optional: the corner block's soil as polylines (x, r), the bottom from r = ram (the middle of
+  /// the annulus) to the corner and the side from the corner to x = hg (half the gap), used instead
+  /// of depth and enlargement there (which are then called only for r <= ram and x >= hg): the
+  /// corner's boundary need not be single-valued in r or x (a tooth of soil left by a lagging corner
+  /// point undercuts). Both or neither; they must meet at the corner.
+  std::vector<std::array<double, 2>> corner_bottom, corner_side;
+};
+/// BET regenerated for an eroded borehole: the mesh of the three-argument overload with the soil
+/// moved to `shape`. Same topology and point numbering as the original mesh; see
+/// bet_points_for_soil.
+Mesh make_bet_mesh(const BetGeometry& g, const MeshControls& c, double first_cell, const BetSoilShape& shape);
+/// The points of `original` (a make_bet_mesh of `g`, original borehole) with the soil moved to
+/// `shape`. Away from the corner block (gap row 0 x side column 4) the construction is the JET's
+/// and the HET's: under the rods and the bore (r <= ram, ram the middle of the annulus) the bottom
+/// row's points move along -x by depth(r) w(x), w = 1 in the wall layer x <= hg/3 (hg half the gap:
+/// the layer, its first cell and grading carried down unchanged) falling linearly to 0 at x = hg; up
+/// the side (x >= hg) the side column's points move along r by enlargement(x) w(Rb - r), w = 1 in
+/// the layer Rb - r <= (Rb - ram)/3, 0 at r = ram. In the corner block the boundary points are laid
+/// along the eroded curve at the original (graded) fractions of its arc length, between the bottom
+/// at r = ram and the corner and between the corner and the side at x = hg (or graded from
+/// corner_spacing at the corner, with the same counts); each interior point is a
+/// blend (1 - omega) Q_B + omega Q_S of the bottom-layer construction Q_B (displaced with the bottom
+/// point of its column, along x) and the side-layer one Q_S (with the side point of its row, along
+/// r), omega = A / (A + B), A = (v (1 - u/w))^2, B = (u (1 - v/hg))^2 (u, v the original distances
+/// from the side and the bottom, w = Rb - ram): omega is 0 on the bottom and on the block's inner
+/// edge, 1 on the side and on its top edge, and v^2 / (u^2 + v^2) near the corner, where the
+/// rounded corner (an angle of ~180 deg on the fluid side instead of 90) is fanned out: the corner
+/// cell becomes a triangle with its apex a wall cell off the boundary, and every cell keeps a
+/// positive volume for corner angles up to and beyond 180 deg (the cell heights near the corner
+/// being the wall cells along x and r, i.e. ~cos 45 deg of them normal to a 45 deg wall).
+/// Unchanged shape: the original points. Depth and enlargement may be negative near the corner
+/// (the corner chosen on the side above the original bottom, or on the bottom inside the original
+/// side). std::invalid_argument for a non-finite depth or enlargement, or a corner outside the
+/// corner block's reach.
+std::vector<Vec3> bet_points_for_soil(const BetGeometry& g, const Mesh& original, const BetSoilShape& shape);
 
 /// The faces of the BET's `soil` patch split into the borehole bottom and side by the direction
 /// of their area vectors (bottom: more axial than radial), so it still works after the scour
