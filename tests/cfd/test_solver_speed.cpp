@@ -100,7 +100,8 @@ TEST(LinearSolver, RelativeToleranceStopsEarly) {
 }
 
 TEST(LinearSolver, ThreadedResultIsReproducible) {
-  const SparseMatrix A = grid_matrix(70, 5.0, 1.0);  // 4900 rows (one block; 1 vs 2 threads: test_threads.cpp)
+  const SparseMatrix A =
+      grid_matrix(70, 5.0, 1.0);  // 4900 rows (one block; 1 vs 2 threads: test_threads.cpp)
   const int N = static_cast<int>(A.rows());
   const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(N, -1.0, 2.0);
   auto run = [&] {

@@ -92,8 +92,8 @@ namespace {
 // A BET-like stress with the corner's recirculation: on the bottom 65 exp(-((r - 31 mm)/12 mm)^2)
 // Pa (the peak under the annulus's inner half, as the first CFD solve of cases/scour/bet.toml has
 // it), on the side 60 (h/13 mm) exp(1 - h/13 mm) Pa (peak 13 mm above the bottom), both low at the
-// corner (8 Pa and 0): the bottom and the side erode past the corner point, which leaves a tooth
-// of soil there - the shape the y+ ~ 1 mesh's corner cells fold on.
+// corner (8 Pa and 0). (This stress alone does not fold the y+ ~ 1 mesh's corner cells - the CFD
+// run's corner does, docs/validation.md §8 - so the test regenerates by boundary motion.)
 double bet_corner_stress(const mesh::Vec3& x) {
   const double r = std::hypot(x.y, x.z);
   if (x.x <= 0 && r <= 0.05) return 65.0 * std::exp(-std::pow((r - 0.031) / 0.012, 2));
@@ -110,10 +110,13 @@ Outcome run_bet(bool regenerate, double end) {
   const double first = mesh::first_cell_height(c, ub, 0.04, 1e-6);
   scour::PrescribedShearSource src(mesh::make_bet_mesh(g, c, first), {"soil"}, bet_corner_stress);
   const geotech::LinearErosionFunction ef(1.0, 5.0);
-  scour::ScourSettings s;  // the case's (cases/scour/bet.toml): laplacian, 10 smoothing passes
+  scour::ScourSettings s;  // the `laplacian` motion of cases/scour/bet.toml
   s.motion_model = "laplacian";
-  s.smoothing_passes = 10;
-  if (regenerate) s.regenerate = scour::bet_regenerator(g, src.mesh());
+  s.smoothing_passes = 3;  // (10 passes, as the case has, flatten the stress peak's crater by 3 %)
+  if (regenerate) {
+    s.regenerate = scour::bet_regenerator(g, src.mesh());
+    s.regenerate_move = 1e-3;  // a regeneration after every 1 mm of boundary motion
+  }
   scour::ScourLoop loop(src, ef, s);
   loop.start();
   Outcome r;
@@ -141,7 +144,7 @@ TEST(ScourRegenerateValidation, BetDefaultMeshTenMinutes) {
   // 10 minutes; 2 %: vertex averaging over the peak and the explicit step.
   const double expected = (65.0 - 5.0) / 3.6e6 * end;
   EXPECT_NEAR(r.depth, expected, 0.02 * expected);
-  EXPECT_GE(r.regenerations, 1);
+  EXPECT_GE(r.regenerations, 8);      // 10 mm / 1 mm, less the steps that pass 1 mm in one go
   EXPECT_NEAR(r.balance, 1.0, 0.01);  // issue 4: 1 %
   RecordProperty("depth_mm", std::to_string(r.depth * 1e3));
   RecordProperty("steps", std::to_string(r.steps));

@@ -449,13 +449,26 @@ StepReport ScourLoop::step(double t_limit) {
     for (std::size_t i : point_faces_[k]) s += A[faces[i]] * zf[i], a += A[faces[i]];
     zv[k] = a > 0 ? s / a : 0.0;
   }
-  // 2. direction: the vertex normal into the soil, less its components along fixed patches
+  // 2. direction: the vertex normal into the soil, less its components along fixed patches.
+  // A corner point (an erodible face meeting a fixed patch) may only slide in the fixed plane: with
+  // P the projection onto that plane and n the vertex normal, the slide P n |P n|^-2 is the shortest
+  // in-plane move whose component along n is 1, so the adjacent eroding face recedes by its
+  // prescribed normal distance zdot dt and the boundary sweeps the volume counted in rate x area.
+  // For one fixed plane |P n| = sin(theta), theta the angle between the face and the plane: the slide
+  // is d / sin(theta) (the receded face line cut with the fixed plane) where the bare projection gave
+  // d sin(theta), which lost 1 - sin^2(theta) of the face's erosion (issue 4: -3 % mass balance in the
+  // HET, whose entry funnel meets the specimen face at a shallow angle). The stretch 1 / sin(theta) is
+  // capped at max_corner_stretch (theta below ~6 degrees: a face lying almost in the fixed wall, whose
+  // erosion into that wall cannot be followed); the step control below sees the stretched move.
+  constexpr double max_corner_stretch = 10;
   const std::vector<Vec3> normals = mesh::boundary_point_normals(m, source_->patches(), points_);
   std::vector<Vec3> dir(points_.size());
   for (std::size_t k = 0; k < points_.size(); ++k) {
     Vec3 d = normals[k];
     for (int pass = 0; pass < 2; ++pass)
       for (const Vec3& c : constraints_[k]) d -= dot(d, c) * c;
+    const double s = norm(d);  // sin(theta) for one fixed plane; 1 without constraints
+    if (!constraints_[k].empty() && s > 0) d *= std::min(1 / (s * s), max_corner_stretch / s);
     dir[k] = d;
   }
   // 3. the morphological step: no vertex travels more than f h_v
