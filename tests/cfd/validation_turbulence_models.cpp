@@ -134,8 +134,9 @@ TEST(ValidationTurbulenceModelsChannel, MoserKimMansour590) {
 // and 12 d) through GeometryFlow, SIMPLE 0.7/0.3 with the start-up (pinned in the case file).
 //
 // What is asserted, and why not the 20 % (docs/validation.md §7 "Impinging jet far from the
-// nozzle"): none of the three models is within 20 % of 0.16 (k-epsilon +43 % at 8 d, +31 % at
-// 12 d; the SST +127 % / +106 %), and the reasons are the set-up and the models, not a solver error
+// nozzle"): none of the three models is within 20 % of 0.16 (k-epsilon +45 % at 8 d, +47 % at
+// 12 d, +41 % at 16 d at tolerance 2e-5 - at 1e-4 the 12 d run stopped early at +31 %;
+// the SST +127 % at 8 d), and the reasons are the set-up and the models, not a solver error
 // (the peak is mesh- and iteration-converged to 2 %, the wall cell at y+ 0.7-1.4, a tank five times
 // wider changes it by 1.4 %): the SST's and the realizable model's potential core reaches 7 d from
 // the low-turbulence contraction nozzle, so at 8 d their wall is still in the near field; and the
@@ -149,8 +150,9 @@ TEST(ValidationTurbulenceModelsChannel, MoserKimMansour590) {
 // tau_max ~ (d/H)^2 that holds whatever the constant: the ratio of the peaks at 8 d and 12 d equals
 // (12/8)^2 = 2.25 within 20 % (the issue's tolerance) for k_epsilon and the SST; and for k_epsilon
 // (the default model) the peak lies between B&R's 0.16 and twice it (the Re-dependent value), each
-// widened by the 20 %. The deviation from 0.16 is printed. About 3.5 min of CPU for the five runs
-// (1000-2000 SIMPLE iterations of 25 585 / 31 801 cells); EROSIM_JET_MODEL=<name> runs one model.
+// widened by the 20 %. The deviation from 0.16 is printed. About 7 min of CPU for the five runs
+// (k-epsilon models to tolerance 2e-5, 2200-2700 SIMPLE iterations; the SST to 1e-4, 1300-1900;
+// 25 585 / 31 801 cells); EROSIM_JET_MODEL=<name> runs one model.
 #include <omp.h>
 
 #include <algorithm>
@@ -220,6 +222,11 @@ FarFieldJet run_far_field_jet(const std::string& model, double h_over_d, const J
       erosim::core::Config::from_file(std::string(EROSIM_SOURCE_DIR) + "/cases/flow/jet_far_field.toml");
   c.apply_override("turbulence.model=\"" + model + "\"");
   c.apply_override("geometry.nozzle_height_mm=" + std::to_string(6.4 * h_over_d));
+  // The k-epsilon models to 2e-5: at the case's 1e-4 the standard model's 12 d run stopped while the
+  // jet was still settling (23.3 Pa after 812 iterations, 26.1 Pa after 2297 at 2e-5; 16 d: 9.1 and
+  // 14.1 Pa). The SST does not reach 2e-5 in 3000 iterations; its 1e-4 peaks are within 2 % of the
+  // 3000-iteration ones (docs/validation.md §7).
+  if (model != "k_omega_sst") c.apply_override("solver.tolerance=2e-5");
   // EROSIM_JET_SET="key=value;key=value": further overrides (e.g. geometry.nozzle_length_mm=128).
   if (const char* e = std::getenv("EROSIM_JET_SET")) {
     const std::string all = e;
@@ -378,7 +385,10 @@ TEST(ValidationImpingingJet, BeltaosRajaratnam) {
 // "Impinging jet far from the nozzle"). Same runs as above (8 d and 12 d; EROSIM_JET_HD=8,12,16 for
 // others, EROSIM_JET_MODEL=realizable_k_epsilon for the realizable model, EROSIM_JET_PRODUCTION=strain
 // and EROSIM_JET_TWO_LAYER=0 for the peer diagnostics, EROSIM_JET_SET="geometry.nozzle_length_mm=128"
-// for further case overrides). About 80 s of CPU for the two runs.
+// for further case overrides). About 5 min of CPU for the two runs (tolerance 2e-5). Measured
+// 2026-12-15: +60 / +57 / +47 % over B&R at 8 / 12 / 16 d against the standard production's
+// +45 / +47 / +41 %, i.e. it does not close the gap; asserted are convergence and continuity only
+// (the runs are a diagnostic of the model, B&R's constant is not met by either form).
 TEST(ValidationImpingingJet, KatoLaunderProduction) {
   JetVariant v = variant_from_environment();
   if (!std::getenv("EROSIM_JET_PRODUCTION")) v.production = Production::kato_launder;

@@ -4,8 +4,10 @@
 // rising at theta to it up to x = L, closed by fixed walls. With a uniform rate every point of the
 // straight erodible face recedes by the same normal distance d, so the face stays straight and the
 // region it sweeps is a trapezoid (planar) or a conical frustum (wedge) whose ends lie on the fixed
-// walls: the mesh's volume change equals rate x (mean face area over the step) x dt up to the
-// step's curvature term, O(d / R) of the trapezoid rule's midpoint error, far below 1e-3 here.
+// walls: the mesh's volume change equals rate x (mean face area over the step) x dt, exactly in the
+// plane (a trapezoid); in the wedge the flat faces and cells stand for the revolved surface through
+// the loop's volume and area factors, which agree to O(d / R) per step (1.4e-4 seen here), so 1e-3
+// (the brief's bound, 10 x under the 1 %) holds for both.
 // The corner rule that only projected the corner's normal onto the wall moved the rim end by
 // d sin^2(theta) along the face normal and lost cos^2(theta) of half a boundary face's erosion at
 // this corner and sin^2(theta) at the far one (90 degrees - theta): 1/16 with 8 faces (-6.2 %
@@ -14,8 +16,8 @@
 #include <omp.h>
 
 #include <cmath>
-#include <iostream>
 #include <numbers>
+#include <string>
 
 #include "erosim/geotech/erosion_function.hpp"
 #include "erosim/mesh/block_mesh.hpp"
@@ -50,8 +52,8 @@ mesh::BlockMesh2D kinked_section(double theta) {
   return b;
 }
 
-/// Runs the loop at a uniform 1000 mm/hr for `steps` equal steps and returns eroded volume over
-/// the integral of rate x area.
+/// Runs the loop at a uniform 1000 mm/hr in 20 steps (the face recedes 0.1 mm) and returns the
+/// eroded volume over the integral of rate x area.
 double volume_ratio(mesh::Mesh m) {
   omp_set_num_threads(1);
   const geotech::LinearErosionFunction ef(1.0, 5.0);  // zdot = 1 mm/hr/Pa (tau - 5 Pa)
@@ -69,9 +71,7 @@ double volume_ratio(mesh::Mesh m) {
   // every point of the face (the corners too, measured along the initial normal) recedes zdot t;
   // 1e-4: the wedge's section mapping of the normals (3e-5 seen), exact in the plane
   EXPECT_NEAR(loop.max_scour(), zdot * end, 1e-4 * zdot * end);
-  std::cout << "steps " << loop.steps()
-            << ", eroded / rate x area - 1 = " << loop.eroded_volume() / loop.rate_area_integral() - 1
-            << "\n";
+  ::testing::Test::RecordProperty("steps", std::to_string(loop.steps()));
   return loop.eroded_volume() / loop.rate_area_integral();
 }
 
@@ -80,7 +80,7 @@ double volume_ratio(mesh::Mesh m) {
 TEST(ScourCorner, ShallowCornerConservesVolumePlanar) {
   for (double deg : {20.0, 35.0}) {
     const double ratio = volume_ratio(kinked_section(deg * std::numbers::pi / 180).planar(1e-3));
-    // 1e-3: the trapezoid is exact in the plane; what is left is round-off and the motion solve.
+    // the trapezoid is exact in the plane: what is left is round-off
     EXPECT_NEAR(ratio, 1.0, 1e-3) << "theta = " << deg << " degrees";
   }
 }

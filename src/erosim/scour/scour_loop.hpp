@@ -27,7 +27,7 @@
 // shape is kept, the spacing restored) and the interior re-solved from the original mesh; a remesh
 // that does not give a valid mesh stops the run with a NumericalError naming step, time and cell.
 //
-// Regeneration (settings.regenerate, scour/regenerate.hpp; the JET and the HET): when the moved mesh
+// Regeneration (settings.regenerate, scour/regenerate.hpp; the JET, the HET and the BET): when the moved mesh
 // fails the check, or the boundary has moved settings.regenerate_move from the last regenerated
 // mesh, the block mesh is built again by the geometry's generator for the current boundary (same
 // topology and numbering), the flow mapped onto it (ShearSource::remap_points), and it becomes the
