@@ -150,8 +150,8 @@ TEST(ValidationTurbulenceModelsChannel, MoserKimMansour590) {
 // tau_max ~ (d/H)^2 that holds whatever the constant: the ratio of the peaks at 8 d and 12 d equals
 // (12/8)^2 = 2.25 within 20 % (the tolerance) for k_epsilon and the SST; and for k_epsilon
 // (the default model) the peak lies between B&R's 0.16 and twice it (the Re-dependent value), each
-// widened by the 20 %. The deviation from 0.16 is printed. About 7 min of CPU for the five runs
-// (k-epsilon models to tolerance 2e-5, 2200-2700 SIMPLE iterations; the SST to 1e-4, 1300-1900;
+// widened by the 20 %. The deviation from 0.16 is printed. About 5 min of CPU for the five runs
+// (k_epsilon to tolerance 2e-5, 2230-2300 SIMPLE iterations; the others to 1e-4, 1100-1900;
 // 25 585 / 31 801 cells); EROSIM_JET_MODEL=<name> runs one model.
 #include <omp.h>
 
@@ -222,11 +222,11 @@ FarFieldJet run_far_field_jet(const std::string& model, double h_over_d, const J
       erosim::core::Config::from_file(std::string(EROSIM_SOURCE_DIR) + "/cases/flow/jet_far_field.toml");
   c.apply_override("turbulence.model=\"" + model + "\"");
   c.apply_override("geometry.nozzle_height_mm=" + std::to_string(6.4 * h_over_d));
-  // The k-epsilon models to 2e-5: at the case's 1e-4 the standard model's 12 d run stopped while the
-  // jet was still settling (23.3 Pa after 812 iterations, 26.1 Pa after 2297 at 2e-5; 16 d: 9.1 and
-  // 14.1 Pa). The SST does not reach 2e-5 in 3000 iterations; its 1e-4 peaks are within 2 % of the
-  // 3000-iteration ones (docs/validation.md §7).
-  if (model != "k_omega_sst") c.apply_override("solver.tolerance=2e-5");
+  // k_epsilon to 2e-5: at the case's 1e-4 its 12 d run stopped while the jet was still settling
+  // (23.3 Pa after 812 iterations, 26.1 Pa after 2297 at 2e-5; 16 d: 9.1 and 14.1 Pa). The SST does
+  // not reach 2e-5 in 3000 iterations and the realizable model needs 2903 (8 d); their 1e-4 peaks
+  // are within 2 % of those (docs/validation.md §7), so they keep 1e-4.
+  if (model == "k_epsilon") c.apply_override("solver.tolerance=2e-5");
   // EROSIM_JET_SET="key=value;key=value": further overrides (e.g. geometry.nozzle_length_mm=128).
   if (const char* e = std::getenv("EROSIM_JET_SET")) {
     const std::string all = e;

@@ -205,6 +205,7 @@ GeometryFlowSetup GeometryFlowSetup::from_config(const core::Section& root) {
   s.intensity = t.get_in_range_or("intensity", 1e-4, 0.5, 0.05);
   s.length_scale = t.get_positive_or("length_scale_mm", 0.07 * inlet_size * 1e3) * 1e-3;
   s.turbulence.roughness_constant = t.get_positive_or("roughness_constant", s.turbulence.roughness_constant);
+  s.turbulence.production = read_production(t);  // Kato & Launder (1993) or the strain form
 
   // [boundary.soil] and [boundary.walls]: the soil's k_s on the `soil` patch, the other walls
   // (nozzle, tank, rods, chambers, the EFA's steel floor) smooth unless [boundary.walls] says
