@@ -34,15 +34,9 @@ struct Outcome {
   std::string error;
 };
 
-Outcome run(bool regenerate, double end) {
-  const mesh::JetGeometry g;
-  mesh::MeshControls c;  // defaults: target y+ = 1, growth 1.15, refinement 1
-  const double first = mesh::first_cell_height(c, 3.2, g.nozzle_diameter, 1e-6);
-  scour::PrescribedShearSource src(mesh::make_jet_mesh(g, c, first), {"soil"}, wall_jet);
-  const geotech::LinearErosionFunction ef(1.0, 5.0);
-  scour::ScourSettings s;  // the case's defaults: fraction 0.2, inverse_distance, smoothing 3 passes
-  s.smoothing_passes = 3;
-  if (regenerate) s.regenerate = scour::jet_regenerator(g, src.mesh());
+// Runs the loop to `end` and collects the outcome; a NumericalError (the run stopped) is recorded.
+Outcome run_to(scour::PrescribedShearSource& src, const geotech::ErosionFunction& ef,
+               const scour::ScourSettings& s, double end) {
   scour::ScourLoop loop(src, ef, s);
   loop.start();
   Outcome r;
@@ -58,6 +52,18 @@ Outcome run(bool regenerate, double end) {
   r.remeshes = loop.remeshes();
   r.steps = loop.steps();
   return r;
+}
+
+Outcome run(bool regenerate, double end) {
+  const mesh::JetGeometry g;
+  mesh::MeshControls c;  // defaults: target y+ = 1, growth 1.15, refinement 1
+  const double first = mesh::first_cell_height(c, 3.2, g.nozzle_diameter, 1e-6);
+  scour::PrescribedShearSource src(mesh::make_jet_mesh(g, c, first), {"soil"}, wall_jet);
+  const geotech::LinearErosionFunction ef(1.0, 5.0);
+  scour::ScourSettings s;  // the case's defaults: fraction 0.2, inverse_distance, smoothing 3 passes
+  s.smoothing_passes = 3;
+  if (regenerate) s.regenerate = scour::jet_regenerator(g, src.mesh());
+  return run_to(src, ef, s, end);
 }
 }  // namespace
 
@@ -117,21 +123,7 @@ Outcome run_bet(bool regenerate, double end) {
     s.regenerate = scour::bet_regenerator(g, src.mesh());
     s.regenerate_move = 1e-3;  // a regeneration after every 1 mm of boundary motion
   }
-  scour::ScourLoop loop(src, ef, s);
-  loop.start();
-  Outcome r;
-  try {
-    while (loop.time() < end) loop.step(end);
-  } catch (const core::NumericalError& e) {
-    r.error = e.what();
-  }
-  EXPECT_TRUE(mesh::check_mesh(src.mesh()).ok());
-  r.depth = loop.max_scour();
-  r.balance = loop.eroded_volume() / loop.rate_area_integral();
-  r.regenerations = loop.regenerations();
-  r.remeshes = loop.remeshes();
-  r.steps = loop.steps();
-  return r;
+  return run_to(src, ef, s, end);
 }
 }  // namespace
 
