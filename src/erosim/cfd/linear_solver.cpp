@@ -315,6 +315,7 @@ class Amg final : public Preconditioner {
     }
   };
   std::vector<std::unique_ptr<Galerkin>> galerkin_;  // two per level: the double pairwise step
+  int setups_since_pairing_ = 0;
   static void diag_inverse(const SparseMatrix& A, std::vector<double>& rD) {
     const int n = static_cast<int>(A.rows());
     rD.assign(n, 1.0);
@@ -365,13 +366,19 @@ class Amg final : public Preconditioner {
   }
 
  public:
+  static constexpr int repair_interval = 50;
   // The aggregates are made from the first matrix of a sparsity pattern and kept while the pattern
   // stays (OpenFOAM's GAMG keeps its agglomeration too): each set-up then only sums the coarse
   // values again. Pairing every matrix afresh gave other aggregates almost every time on the JET
   // (the strongest couplings nearly tie), so the pairing and the coarse patterns were rebuilt at
   // every pressure solve (5 % of the run).
   void setup(const SparseMatrix& A, const Blocks&) override {
-    const bool keep = !galerkin_.empty() && galerkin_[0]->same_pattern(A);
+    // Pair afresh now and then as well: the same pattern can carry a very different matrix after the
+    // scour loop has moved or regenerated the mesh (same topology), and stale aggregates slow the
+    // V-cycle down.
+    const bool keep =
+        !galerkin_.empty() && galerkin_[0]->same_pattern(A) && ++setups_since_pairing_ < repair_interval;
+    if (!keep) setups_since_pairing_ = 0;
     levels_.clear();
     levels_.emplace_back();
     levels_[0].A = &A;
