@@ -54,6 +54,17 @@ Outcome run_to(scour::PrescribedShearSource& src, const geotech::ErosionFunction
   return r;
 }
 
+// Records a run's outcome as test properties and prints it.
+void record(const char* label, const Outcome& r) {
+  ::testing::Test::RecordProperty("depth_mm", std::to_string(r.depth * 1e3));
+  ::testing::Test::RecordProperty("steps", std::to_string(r.steps));
+  ::testing::Test::RecordProperty("regenerations", std::to_string(r.regenerations));
+  ::testing::Test::RecordProperty("remeshes", std::to_string(r.remeshes));
+  ::testing::Test::RecordProperty("mass_balance", std::to_string(r.balance));
+  std::printf("%s: depth %.4f mm, %ld steps, %d regenerations, %d remeshes, balance %.5f\n", label,
+              r.depth * 1e3, r.steps, r.regenerations, r.remeshes, r.balance);
+}
+
 Outcome run(bool regenerate, double end) {
   const mesh::JetGeometry g;
   mesh::MeshControls c;  // defaults: target y+ = 1, growth 1.15, refinement 1
@@ -79,13 +90,7 @@ TEST(ScourRegenerateValidation, JetDefaultMeshTenMinutes) {
   EXPECT_NEAR(r.depth, expected, 0.02 * expected);
   EXPECT_GE(r.regenerations, 1);
   EXPECT_NEAR(r.balance, 1.0, 0.01);  // issue 4: 1 %
-  RecordProperty("depth_mm", std::to_string(r.depth * 1e3));
-  RecordProperty("steps", std::to_string(r.steps));
-  RecordProperty("regenerations", std::to_string(r.regenerations));
-  RecordProperty("remeshes", std::to_string(r.remeshes));
-  RecordProperty("mass_balance", std::to_string(r.balance));
-  std::printf("with regeneration: depth %.4f mm, %ld steps, %d regenerations, %d remeshes, balance %.5f\n",
-              r.depth * 1e3, r.steps, r.regenerations, r.remeshes, r.balance);
+  record("with regeneration", r);
   // the same without regeneration (redistribution only): record where it stops
   const Outcome n = run(false, end);
   std::printf("without: depth %.4f mm, %ld steps, %d remeshes, stopped: %s\n", n.depth * 1e3, n.steps,
@@ -138,14 +143,7 @@ TEST(ScourRegenerateValidation, BetDefaultMeshTenMinutes) {
   EXPECT_NEAR(r.depth, expected, 0.02 * expected);
   EXPECT_GE(r.regenerations, 8);      // 10 mm / 1 mm, less the steps that pass 1 mm in one go
   EXPECT_NEAR(r.balance, 1.0, 0.01);  // issue 4: 1 %
-  RecordProperty("depth_mm", std::to_string(r.depth * 1e3));
-  RecordProperty("steps", std::to_string(r.steps));
-  RecordProperty("regenerations", std::to_string(r.regenerations));
-  RecordProperty("remeshes", std::to_string(r.remeshes));
-  RecordProperty("mass_balance", std::to_string(r.balance));
-  std::printf(
-      "BET with regeneration: depth %.4f mm, %ld steps, %d regenerations, %d remeshes, balance %.5f\n",
-      r.depth * 1e3, r.steps, r.regenerations, r.remeshes, r.balance);
+  record("BET with regeneration", r);
   const Outcome off = run_bet(false, end);
   std::printf("BET without regeneration: depth %.4f mm, %ld steps, %d remeshes%s%s\n", off.depth * 1e3,
               off.steps, off.remeshes, off.error.empty() ? "" : ", stopped: ", off.error.c_str());

@@ -149,12 +149,14 @@ class FvMatrix {
   /// the largest normalisation factor among them), per component; 0 for unsolved ones.
   T residual() const {
     T r = Traits<T>::zero();
-    Workspace w(*this);
-    const double factor = common_factor(w);
+    LinearSolver::System S;
+    double factor = 0;
+    for (int k = 0; k < Traits<T>::n; ++k)
+      if (solved(k)) fill(S, k, 1.0), factor = std::max(factor, norm_factor(S.A, S.b, S.x));
     for (int k = 0; k < Traits<T>::n; ++k)
       if (solved(k)) {
-        w.load(*this, k);
-        Traits<T>::set(r, k, normalised_residual(w.A, w.b, w.x, factor));
+        fill(S, k, 1.0);
+        Traits<T>::set(r, k, normalised_residual(S.A, S.b, S.x, factor));
       }
     return r;
   }
@@ -236,44 +238,6 @@ class FvMatrix {
       S.b[c] = sign * Traits<T>::get(source[c], k);
       S.x[c] = Traits<T>::get(x[c], k);
     }
-  }
-  // One CSR matrix on the mesh pattern shared by the components (they differ only in the
-  // diagonal), with the right-hand side and the solution of the current component.
-  struct Workspace {
-    SparseMatrix A;
-    Eigen::VectorXd b, x;
-    double sign = 1.0;
-    explicit Workspace(const FvMatrix& M) : A(M.fv().pattern()), b(M.fv().n_cells()), x(M.fv().n_cells()) {
-      const FvMesh& f = M.fv();
-      double* v = A.valuePtr();
-      for (label i = 0; i < f.n_internal(); ++i)
-        v[f.upper_pos(i)] = M.upper[i], v[f.lower_pos(i)] = M.lower[i];
-    }
-    void negate(const FvMesh& f) {
-      sign = -sign;
-      double* v = A.valuePtr();
-      for (label i = 0; i < f.n_internal(); ++i)
-        v[f.upper_pos(i)] = -v[f.upper_pos(i)], v[f.lower_pos(i)] = -v[f.lower_pos(i)];
-    }
-    void load(const FvMatrix& M, int k) {
-      const FvMesh& f = M.fv();
-      double* v = A.valuePtr();
-      const auto& psi = M.psi_->cells;
-      for (label c = 0; c < f.n_cells(); ++c) {
-        v[f.diag_pos(c)] = sign * M.diag_of(c, k);
-        b[c] = sign * Traits<T>::get(M.source[c], k);
-        x[c] = Traits<T>::get(psi[c], k);
-      }
-    }
-  };
-  double common_factor(Workspace& w) const {
-    double factor = 0;
-    for (int k = 0; k < Traits<T>::n; ++k)
-      if (solved(k)) {
-        w.load(*this, k);
-        factor = std::max(factor, norm_factor(w.A, w.b, w.x));
-      }
-    return factor;
   }
 
  public:
