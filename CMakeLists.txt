@@ -80,6 +80,14 @@ endfunction()
 
 erosim_module(core DEPENDS fmt::fmt OpenMP::OpenMP_CXX)
 target_link_libraries(erosim_core PRIVATE tomlplusplus::tomlplusplus)
+# The git commit of the tree, for a run's provenance: checked at every build, recompiled on change.
+set(_build_info ${PROJECT_BINARY_DIR}/generated/build_info.cpp)
+set(_build_info_args -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${_build_info} -P
+  ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} ${_build_info_args})
+add_custom_target(erosim_build_info COMMAND ${CMAKE_COMMAND} ${_build_info_args} BYPRODUCTS ${_build_info})
+target_sources(erosim_core PRIVATE ${_build_info})
+add_dependencies(erosim_core erosim_build_info)
 erosim_module(geotech DEPENDS erosim_core muparser::muparser Eigen3::Eigen)
 erosim_module(dem DEPENDS erosim_geotech)
 erosim_module(mesh DEPENDS erosim_core Eigen3::Eigen)

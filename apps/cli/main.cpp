@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "erosim/cases/case_type.hpp"
 #include "erosim/cases/catalogue.hpp"
+#include "erosim/cases/report.hpp"
 #include "erosim/core/config.hpp"
 #include "erosim/core/error.hpp"
 #include "erosim/core/interrupt.hpp"
@@ -102,8 +103,8 @@ int cmd_run(const RunArgs& given) {
   cases::RunContext ctx;
   ctx.threads = a.threads > 0 ? a.threads : omp_get_max_threads();
   ctx.plots = !a.no_plots;
-  cases::run_case(config, out, ctx);
-  std::cout << "results in " << out.string() << "/ (summary.json)\n";
+  const core::Json summary = cases::run_case(config, out, ctx);
+  for (const auto& line : cases::end_of_run_lines(summary, out)) std::cout << line << "\n";
   return 0;
 }
 
@@ -148,15 +149,25 @@ int main(int argc, char** argv) {
   check->callback([&] { cli::exit_code() = cmd_check(check_args); });
 
   std::string demo_out = "demo-output";
+  std::vector<std::string> demo_overrides;
   CLI::App* demo = app.add_subcommand("demo", "run the built-in showcase case");
   demo->add_option("-o,--output", demo_out, "output directory");
+  demo->add_option("--set", demo_overrides,
+                   "override a key of the demo's JET scour case: --set time.end_s=120 (a shorter demo)");
   demo->callback([&] {
-    core::Config config =
-        core::Config::from_string(cases::demo_case_toml(), "built-in demo case", cases::demo_data_dir());
+    core::Config config = core::Config::from_string(cases::demo_case_toml(demo_overrides),
+                                                    "built-in demo case", cases::demo_data_dir());
     cases::run_case(config, demo_out);
-    std::cout << "demo results in " << demo_out
+    std::cout << "\ndemo results in " << demo_out
               << "/ (summary.json, the JET scour CSV, plots/ and vtk/; calculators/ one folder per step)\n";
+    const fs::path report = fs::path(demo_out) / "report.html";
+    if (fs::exists(report)) std::cout << "report: " << report.string() << "\n";
   });
+
+  std::string report_dir;
+  CLI::App* report = app.add_subcommand("report", "write report.html of a finished run or sweep again");
+  report->add_option("outdir", report_dir, "output directory of a run or a sweep")->required();
+  report->callback([&] { cli::exit_code() = cases::regenerate_report(report_dir); });
 
   std::string describe_name;
   bool describe_markdown = false;

@@ -19,8 +19,9 @@ std::vector<core::ModelInfo> module_model_infos();
 /// Returns the exit code (2 for an unknown name).
 int describe(std::ostream& os, const std::string& name, bool markdown);
 
-/// The TOML of `erosim demo` and the directory its relative paths are taken from.
-std::string demo_case_toml();
+/// The TOML of `erosim demo` (with `--set` overrides of its JET scour case) and the directory its
+/// relative paths are taken from.
+std::string demo_case_toml(const std::vector<std::string>& scour_overrides = {});
 std::filesystem::path demo_data_dir();
 
 /// Re-run gnuplot on every plots/*.gp of a finished run. Returns the exit code.

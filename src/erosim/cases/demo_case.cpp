@@ -16,11 +16,23 @@
 
 namespace erosim::cases {
 
-std::string demo_case_toml() {
-  return R"([case]
+std::string demo_case_toml(const std::vector<std::string>& scour_overrides) {
+  std::string toml = R"([case]
 type = "demo"
 name = "JET scour by mesh morphing and the calculators"
 )";
+  if (!scour_overrides.empty()) {
+    // `erosim demo --set key=value`: the overrides of the JET scour case, as TOML strings
+    toml += "\n[demo]\nscour_set = [";
+    for (std::size_t i = 0; i < scour_overrides.size(); ++i) {
+      toml += i ? ", \"" : "\"";
+      for (char c : scour_overrides[i])
+        toml += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+      toml += "\"";
+    }
+    toml += "]\n";
+  }
+  return toml;
 }
 
 std::filesystem::path demo_data_dir() {
@@ -80,7 +92,17 @@ std::string brief_text(const core::Json& v) {
 
 class DemoCase final : public CaseType {
  public:
-  void configure(const core::Section&) override {}
+  void configure(const core::Section& root) override {
+    const core::Section d = root.section_or_empty("demo");
+    if (d.has("scour_set")) scour_set_ = d.get_strings("scour_set");
+    // the scour case with the overrides checked now, before any output is written
+    for (const auto& f : demo_files())
+      if (f.path == scour_case_file) {
+        core::Config config = core::Config::from_string(f.content, std::string("demo ") + scour_case_file);
+        for (const auto& o : scour_set_) config.apply_override(o);
+        configure_case(config);
+      }
+  }
 
   core::Json run(RunContext& ctx) override {
     if (!ctx.out) throw std::logic_error("the demo writes files: it needs an output directory");
@@ -97,7 +119,11 @@ class DemoCase final : public CaseType {
       RunContext sub = ctx;
       sub.out = nullptr;
       const auto dir = ctx.out->path("calculators") / step.name;
-      core::Json summary = run_case(config, dir, sub);
+      core::Json summary;
+      {
+        core::LogDetail detail;  // the step's start and end lines in its log.txt; its warnings here
+        summary = run_case(config, dir, sub);
+      }
       core::Json brief = core::Json::object();
       for (const auto& [k, v] : summary.as_object())
         if (k != "inputs" && k != "files" && k != "erosim_version") brief[k] = v;
@@ -113,11 +139,12 @@ class DemoCase final : public CaseType {
 
  private:
   /// The JET scour, run into the demo's own output directory (its CSV, VTK and plots at the top).
-  static core::Json run_scour(RunContext& ctx, const std::filesystem::path& inputs) {
+  core::Json run_scour(RunContext& ctx, const std::filesystem::path& inputs) const {
     std::cout
         << "\n== JET scour by mesh morphing: nozzle 3.2 m/s, smooth soil, zdot = 1 mm/hr/Pa (tau - 5 Pa)+, "
            "10 min\n";
     core::Config config = core::Config::from_file(inputs / scour_case_file);
+    for (const auto& o : scour_set_) config.apply_override(o);
     std::unique_ptr<CaseType> scour = configure_case(config);
     core::write_file_atomic(ctx.out->path("scour.resolved.toml"), config.resolved_toml());
     ctx.out->record(ctx.out->path("scour.resolved.toml"));
@@ -130,6 +157,7 @@ class DemoCase final : public CaseType {
   }
 
   static constexpr const char* scour_case_file = "scour/jet.toml";
+  std::vector<std::string> scour_set_;  ///< `erosim demo --set`: overrides of the scour case
 };
 
 }  // namespace

@@ -182,17 +182,24 @@ class ScourCase final : public CaseType {
     } else {
       core::log_info("scour: {} {} with {}, erodible {}, erosion function {}", kind_, shear_mode_,
                      s_.motion_model, core::join(patches_), erosion_->describe());
-      loop.start();
+      {
+        core::LogDetail detail;  // the first solve's balance: in log.txt, on the console with -v
+        loop.start();
+      }
       peak_first = peak(loop.shear());
       output(ctx, loop, 0);
     }
 
     const std::vector<double> times = output_times();
     double output_time = 0;
+    // One console line per output time (issue 19); the steps and the flow solves inside them are
+    // detail: log.txt has them, and the console with -v.
+    const core::OutputProgress progress("scour", loop.time(), end_, clock.seconds());
     for (; next_output < times.size(); ++next_output) {
       const double t_out = times[next_output];
       while (loop.time() < t_out) {
         scour::StepReport r;
+        core::LogDetail detail;
         try {
           r = loop.step(t_out);
         } catch (const scour::StepControlError& e) {
@@ -208,7 +215,7 @@ class ScourCase final : public CaseType {
               "interrupted at t = {:.6g} s (step {}); resume with `erosim run --resume {}`", loop.time(),
               loop.steps(), ctx.out ? ctx.out->dir().string() : std::string("OUTDIR")));
         }
-        core::log_info(
+        core::log_debug(
             "scour step {:5d}  t = {:9.2f} s  dt = {:8.3g} s  {} = {:8.4f} mm  peak tau = {:7.2f} Pa  "
             "flow iterations {}{}",
             r.step, r.time, r.dt, measure_name_, meter_->measure(loop).front(), peak(loop.shear()),
@@ -220,6 +227,8 @@ class ScourCase final : public CaseType {
       core::Stopwatch oc;
       output(ctx, loop, next_output);
       output_time += oc.seconds();
+      core::log_info("{}", progress.line(loop.time(), fmt::format("{}, peak tau {:.1f} Pa",
+                                                                  measure_text(loop), peak(loop.shear()))));
     }
     // plots once at the end (`erosim plot OUTDIR` re-renders them; the CSVs are written every output)
     core::Stopwatch pc;
@@ -300,6 +309,15 @@ class ScourCase final : public CaseType {
     // the profile's index in profile_names_ (its name as text in the CSV)
     if (profile_names_.size() > 1) shear_.header.push_back("boundary");
     profile_.header = {"time_s", "x_mm", "r_mm", "scour_mm"};
+  }
+
+  /// The rig's headline measure for a person: "max depth 1.234 mm".
+  std::string measure_text(const scour::ScourLoop& loop) const {
+    std::string name = measure_name_;
+    const bool mm = name.size() > 3 && name.compare(name.size() - 3, 3, "_mm") == 0;
+    if (mm) name.resize(name.size() - 3);
+    std::replace(name.begin(), name.end(), '_', ' ');
+    return fmt::format("{} {:.3f}{}", name, meter_->measure(loop).front(), mm ? " mm" : "");
   }
 
   static double peak(const scour::ShearResult& s) {

@@ -26,8 +26,24 @@ void Logger::detach_file() {
   file_path_.clear();
 }
 
+namespace {
+thread_local int detail_depth = 0;
+}
+
+LogDetail::LogDetail() {
+  ++detail_depth;
+}
+LogDetail::~LogDetail() {
+  --detail_depth;
+}
+bool LogDetail::active() {
+  return detail_depth > 0;
+}
+
 void Logger::log(LogLevel level, std::string_view message) {
   static const char* names[] = {"debug", "info", "warning", "error"};
+  // the log file names the message's own level; the console treats detail as debug
+  const LogLevel console_as = level == LogLevel::info && LogDetail::active() ? LogLevel::debug : level;
   std::lock_guard lock(mutex_);
   if (file_.is_open()) {
     std::time_t now = std::time(nullptr);
@@ -36,7 +52,15 @@ void Logger::log(LogLevel level, std::string_view message) {
     file_ << stamp << " [" << names[static_cast<int>(level)] << "] " << message << '\n';
     file_.flush();
   }
-  if (level >= console_level_) {
+  if (console_as >= console_level_) {
+    if (level == LogLevel::warning) {
+      // a warning once: the same text again (a step that warns at every step) only in the file
+      if (std::find(console_warnings_.begin(), console_warnings_.end(), message) != console_warnings_.end()) {
+        ++repeated_warnings_;
+        return;
+      }
+      console_warnings_.emplace_back(message);
+    }
     if (level >= LogLevel::warning) std::cerr << names[static_cast<int>(level)] << ": ";
     std::cerr << message << '\n';
   }
@@ -90,6 +114,41 @@ void Progress::finish(std::string_view detail) {
     std::cerr << '\r' << line << "\x1b[K\n";
   else
     std::cerr << line << '\n';
+}
+
+}  // namespace erosim::core
+
+namespace erosim::core {
+
+std::string format_duration(double seconds) {
+  if (!(seconds >= 0)) return "?";
+  if (seconds < 60) return fmt::format("{:.0f} s", seconds);
+  const auto total = static_cast<long>(seconds + 0.5);
+  if (total < 3600) return fmt::format("{} min {:02d} s", total / 60, static_cast<int>(total % 60));
+  return fmt::format("{} h {:02d} min", total / 3600, static_cast<int>((total % 3600) / 60));
+}
+
+OutputProgress::OutputProgress(std::string label, double start_time_s, double end_time_s,
+                               double elapsed_before_s)
+    : label_(std::move(label)),
+      start_(start_time_s),
+      end_(end_time_s),
+      before_(elapsed_before_s),
+      clock_start_(std::chrono::steady_clock::now()) {}
+
+std::string OutputProgress::line(double time_s, std::string_view measure) const {
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start_).count();
+  const double span = end_ - start_;
+  const double done = span > 0 ? std::clamp((time_s - start_) / span, 0.0, 1.0) : 1.0;
+  const double percent = end_ > 0 ? 100 * std::clamp(time_s / end_, 0.0, 1.0) : 100.0;
+  std::string rest = done >= 1  ? "done"
+                     : done > 0 ? "~" + format_duration(elapsed * (1 - done) / done) + " left"
+                                : "";
+  std::string s = fmt::format("{}  t = {:.6g} of {:.6g} s ({:3.0f} %)  elapsed {}{}{}", label_, time_s, end_,
+                              percent, format_duration(before_ + elapsed), rest.empty() ? "" : ", ", rest);
+  if (!measure.empty()) s += fmt::format("  {}", measure);
+  return s;
 }
 
 }  // namespace erosim::core

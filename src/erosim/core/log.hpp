@@ -36,6 +36,9 @@ class Logger {
   void warning(std::string_view m) { log(LogLevel::warning, m); }
   /// A warning printed only the first time `key` is seen (e.g. "extrapolating the EF table").
   void warn_once(std::string_view key, std::string_view message);
+  /// Warnings the console left out because it had shown the same text before (each one is in the
+  /// log file): the console gives a warning once (issue 19).
+  int repeated_warnings() const { return repeated_warnings_; }
 
  private:
   std::mutex mutex_;
@@ -43,6 +46,22 @@ class Logger {
   std::filesystem::path file_path_;
   LogLevel console_level_ = LogLevel::info;
   std::vector<std::string> warned_;
+  std::vector<std::string> console_warnings_;
+  int repeated_warnings_ = 0;
+};
+
+/// While one lives, this thread's info messages are detail: they go to the log file and reach the
+/// console only with -v (debug). A loop puts one around its inner work - the scour loop's flow
+/// solves report their balance at every solve - and reports its own progress outside it, so the
+/// console shows one line per output time and log.txt keeps everything (issue 19).
+class LogDetail {
+ public:
+  LogDetail();
+  ~LogDetail();
+  LogDetail(const LogDetail&) = delete;
+  LogDetail& operator=(const LogDetail&) = delete;
+  /// Is this thread inside a LogDetail?
+  static bool active();
 };
 
 template <class... A>
@@ -74,6 +93,26 @@ class Progress {
   bool finished_ = false;
   std::chrono::steady_clock::time_point start_, last_;
 };
+
+/// The progress line of a run at each output time (issue 19): simulated time of the end, percent
+/// done, wall time elapsed and an estimate of the rest (from the pace so far, over the part of the
+/// run this process does: a resumed run starts at its checkpoint), then the run's key measure.
+///   OutputProgress p("scour", 0, 600); ... log_info("{}", p.line(t, "max depth 1.23 mm"));
+class OutputProgress {
+ public:
+  /// `elapsed_before_s`: wall time the run spent before the loop (the first flow solve), counted
+  /// in the elapsed time but not in the pace.
+  OutputProgress(std::string label, double start_time_s, double end_time_s, double elapsed_before_s = 0);
+  std::string line(double time_s, std::string_view measure) const;
+
+ private:
+  std::string label_;
+  double start_, end_, before_;
+  std::chrono::steady_clock::time_point clock_start_;
+};
+
+/// A wall-clock duration for a person: "42 s", "3 min 20 s", "2 h 05 min".
+std::string format_duration(double seconds);
 
 /// Wall-clock stopwatch.
 class Stopwatch {

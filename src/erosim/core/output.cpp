@@ -64,6 +64,7 @@ OutputDir OutputDir::open(const std::filesystem::path& dir) {
   DirectoryLock lock(dir, "-o");
   std::error_code ec;
   std::filesystem::remove(dir / "summary.json", ec);
+  std::filesystem::remove(dir / "report.html", ec);  // the report of a finished run, like its summary
   OutputDir out(dir, std::move(lock));
   out.previous_log_ = Logger::global().file();
   Logger::global().attach_file(dir / "log.txt");

@@ -1,6 +1,8 @@
 #pragma once
 // The output directory contract of every `erosim run` (SPEC §2):
 //   summary.json (written last, atomically) · case.resolved.toml · *.csv · vtk/ · plots/ · log.txt
+//   and, after summary.json, report.html (cases/report.hpp): made from the finished folder, it is
+//   there only beside a summary.json; a run that fails leaves neither.
 // OutputDir::open() locks the directory (one run at a time: a second run into a busy folder stops
 // with a message instead of mixing its files into the first one's) and removes a stale
 // summary.json, so a directory from an earlier run never looks finished while a new run is writing
@@ -36,7 +38,8 @@ void create_output_directory(const std::filesystem::path& dir, const std::string
 
 class OutputDir {
  public:
-  /// Create (or reuse) `dir`, lock it, remove any summary.json, attach log.txt to the global logger.
+  /// Create (or reuse) `dir`, lock it, remove any summary.json and report.html, attach log.txt to the
+  /// global logger.
   /// Runs may nest (the demo runs sub-cases): closing a nested OutputDir gives the log back.
   static OutputDir open(const std::filesystem::path& dir);
   ~OutputDir();

@@ -19,6 +19,13 @@ std::optional<std::filesystem::path> find_on_path(std::string_view name);
 int run_program(const std::vector<std::string>& argv, const std::filesystem::path& cwd = {},
                 const std::filesystem::path& out = {}, const std::filesystem::path& err = {});
 
+/// This process's command line (/proc/self/cmdline), each argument quoted for a POSIX shell where
+/// it needs it, so it can be pasted back: the provenance of a run (issue 19). Empty when unknown.
+std::string command_line();
+
+/// This machine's host name ("" when unknown).
+std::string host_name();
+
 /// The machine's memory (bytes, MemTotal of /proc/meminfo; 0 when unknown).
 std::size_t machine_memory_bytes();
 

@@ -30,6 +30,8 @@ int finish(const SweepSpec& spec, const std::vector<RowOutcome>& outcomes, const
   const auto failed = s.find("failed")->as_int(), pending = s.find("pending")->as_int();
   std::cout << fmt::format("sweep: {} rows, {} done, {} failed, {} pending; results in {}/sweep.csv\n",
                            spec.rows.size(), s.find("done")->as_int(), failed, pending, o.outdir.string());
+  if (fs::exists(o.outdir / "report.html"))
+    std::cout << "report: " << (o.outdir / "report.html").string() << "\n";
   return failed == 0 && pending == 0 ? 0 : 1;
 }
 

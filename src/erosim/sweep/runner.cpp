@@ -148,6 +148,7 @@ core::DirectoryLock start_sweep(const fs::path& outdir) {
   core::DirectoryLock lock(outdir, "-o");
   fs::create_directories(outdir / "logs");
   fs::remove(outdir / "summary.json");
+  fs::remove(outdir / "report.html");  // written after summary.json, gone with it
   return lock;
 }
 

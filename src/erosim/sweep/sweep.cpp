@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "erosim/cases/case_type.hpp"
+#include "erosim/cases/report.hpp"
 #include "erosim/core/config.hpp"
 #include "erosim/core/csv.hpp"
 #include "erosim/core/error.hpp"
@@ -478,7 +479,15 @@ core::Json write_report(const SweepSpec& spec, const std::vector<RowOutcome>& ou
   summary["sensitivity"] = ranking;
   files.push_back("summary.json");
   summary["files"] = files;
-  if (pending == 0) core::write_file_atomic(outdir / "summary.json", summary.dump() + "\n");
+  summary["erosim_version"] = EROSIM_VERSION;
+  summary["provenance"] = cases::run_provenance(core::Json::object(), core::Json::object(), 0, "");
+  if (pending == 0) {
+    core::write_file_atomic(outdir / "summary.json", summary.dump() + "\n");
+    cases::write_report_after_run(outdir);  // after the summary, like a run's
+  } else {
+    std::error_code ec;
+    fs::remove(outdir / "report.html", ec);  // an unfinished sweep has no report
+  }
   return summary;
 }
 
