@@ -7,7 +7,10 @@ packages=(
   libtomlplusplus-dev libcli11-dev libfmt-dev libmuparser-dev libeigen3-dev libgtest-dev
   gnuplot-nox python3-vtk9
   libopenmpi-dev openmpi-bin
+  chromium-headless-shell
 )
+# chromium-headless-shell: the browser the report test opens report.html in (tests/cases/
+# test_report_browser.cpp); erosim itself never needs it.
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,100 @@
+// The reports in a real browser (issue 19): the demo's report and two of its calculators' reports,
+// opened from file URLs in headless Chromium with the network off (tests/cases/report_browser.py
+// drives it over the DevTools protocol). They load with no console error and no request off the
+// machine, every image and SVG renders with a size, every link into the folder resolves; a
+// screenshot of each page is left in the scratch folder for a person to look at.
+//
+// The browser: $EROSIM_BROWSER, else chromium-headless-shell or chromium on PATH (Debian's
+// packages; scripts/install-deps.sh installs chromium-headless-shell). Without one the test fails
+// saying so, unless EROSIM_SKIP_BROWSER_TEST=1 says this machine has none on purpose: then it skips.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_test_util.hpp"
+
+namespace fs = std::filesystem;
+using erosim::test::q;
+using erosim::test::run_erosim;
+using erosim::test::slurp;
+
+namespace {
+
+bool executable(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
+}
+
+std::optional<fs::path> find_browser() {
+  if (const char* b = std::getenv("EROSIM_BROWSER"); b && *b) return fs::path(b);
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "/usr/bin:/bin");
+  std::string dir;
+  std::vector<std::string> found;
+  while (std::getline(dirs, dir, ':'))
+    for (const char* name : {"chromium-headless-shell", "chromium"})
+      if (!dir.empty() && executable(fs::path(dir) / name)) found.push_back((fs::path(dir) / name).string());
+  // the headless shell first: it is made for this
+  for (const auto& f : found)
+    if (fs::path(f).filename() == "chromium-headless-shell") return fs::path(f);
+  if (!found.empty()) return fs::path(found.front());
+  return std::nullopt;
+}
+
+}  // namespace
+
+TEST(ReportBrowser, DemoAndCalculatorReportsRenderOfflineWithoutErrors) {
+  const std::optional<fs::path> browser = find_browser();
+  if (!browser) {
+    const char* skip = std::getenv("EROSIM_SKIP_BROWSER_TEST");
+    if (skip && std::string(skip) == "1")
+      GTEST_SKIP()
+          << "no headless browser (chromium-headless-shell or chromium) and EROSIM_SKIP_BROWSER_TEST=1: "
+             "the reports are not checked in a browser";
+    FAIL() << "no headless browser on PATH: install chromium-headless-shell (scripts/install-deps.sh does), "
+              "point EROSIM_BROWSER at one, or set EROSIM_SKIP_BROWSER_TEST=1 to skip this test";
+  }
+  ASSERT_TRUE(executable("/usr/bin/python3")) << "the browser driver runs on /usr/bin/python3";
+
+  // The demo, its JET scour shortened (a coarser mesh, 30 s): the same pages, in seconds.
+  // (kept after the test: the screenshots are for a person)
+  const fs::path dir = erosim::test::fresh_dir(erosim::test::process_scratch_dir("erosim_report_browser"));
+  const fs::path demo = dir / "demo-output";
+  const auto r = run_erosim("demo -o " + q(demo) +
+                            " --set time.end_s=30 --set output.interval_s=10 --set mesh.refinement=0.5"
+                            " --set output.vtk=false");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("report: " + (demo / "report.html").string() + "\n"), std::string::npos) << r.out;
+
+  const fs::path shots = dir / "screenshots";
+  const fs::path log = dir / "browser.txt";
+  std::string cmd = "/usr/bin/python3 " +
+                    q(std::string(EROSIM_SOURCE_DIR) + "/tests/cases/report_browser.py") + " --browser " +
+                    q(*browser) + " --screenshots " + q(shots);
+  // (appended piecewise: GCC 12 warns falsely, -Wrestrict, on " " + std::string)
+  for (const char* page :
+       {"report.html", "calculators/stability/report.html", "calculators/jet/report.html"}) {
+    cmd += ' ';
+    cmd += q(demo / page);
+  }
+  cmd += " >";
+  cmd += q(log);
+  cmd += " 2>&1";
+  const int status = std::system(cmd.c_str());
+  const std::string out = slurp(log);
+  ASSERT_TRUE(WIFEXITED(status)) << out;
+  EXPECT_EQ(WEXITSTATUS(status), 0) << out;
+  // each page counted its plots and its CSV links (the driver prints them), and left its screenshot
+  EXPECT_NE(out.find("demo-output/report.html: {"), std::string::npos) << out;
+  EXPECT_EQ(out.find("\"svgs\": 0"), std::string::npos) << out;
+  EXPECT_EQ(out.find("\"csv_links\": 0"), std::string::npos) << out;
+  for (const char* png : {"demo-output_report.png", "stability_report.png", "jet_report.png"})
+    EXPECT_GT(fs::exists(shots / png) ? fs::file_size(shots / png) : 0u, 10000u) << shots / png;
+  std::cout << "screenshots of the reports: " << shots.string() << "\n";
+}
