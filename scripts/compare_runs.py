@@ -1,7 +1,7 @@
 # Compares two output trees of scripts/compare_runs.sh: prints IDENTICAL per case or the differences.
 import json, sys, os, glob, filecmp
 a, b = sys.argv[1], sys.argv[2]
-skip = ('time_s', 'wall_time', 'solve_time', 'flow_time', 'motion_time', 'output_time', 'erosim_version', 'case_file', 'files','settle')
+skip = ('time_s', 'wall_time', 'solve_time', 'flow_time', 'motion_time', 'output_time', 'erosim_version', 'case_file', 'files','settle', 'provenance')
 for d in sorted(os.listdir(a)):
     pa, pb = os.path.join(a, d), os.path.join(b, d)
     if not os.path.isdir(pa): continue

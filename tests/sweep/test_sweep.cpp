@@ -55,7 +55,8 @@ std::string stable_summary(const fs::path& f) {
   erosim::core::Json j = erosim::core::Json::parse(slurp(f));
   erosim::core::Json out = erosim::core::Json::object();
   for (const auto& [k, v] : j.as_object())
-    if (k != "wall_time_s" && k != "particle_steps_per_second") out[k] = v;
+    // (the provenance names the row's own folder, its start and its wall times)
+    if (k != "wall_time_s" && k != "particle_steps_per_second" && k != "provenance") out[k] = v;
   return out.dump();
 }
 

@@ -336,7 +336,8 @@ std::string run_report_html(const fs::path& dir, const core::Json& summary) {
   // sections, each only when it has something
   std::string results =
       verdicts_html(verdicts) + headline_table(headline(summary)) + subruns_html(dir, files);
-  if (const core::Json* d = summary.find("description"); d && d->is_string())
+  if (const core::Json* d = summary.find("inputs.case.description");
+      d && d->is_string() && !d->as_string().empty())
     results = "<p>" + html_escape(d->as_string()) + "</p>\n" + results;
   core::Json rest = core::Json::object();
   for (const auto& [k, v] : summary.as_object())

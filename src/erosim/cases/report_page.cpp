@@ -386,6 +386,12 @@ std::string csv_html(const fs::path& dir, const std::string& rel, const std::str
                      std::size_t max_rows) {
   std::ifstream in(dir / rel);
   if (!in) return {};
+  std::error_code ec;
+  const auto bytes = fs::file_size(dir / rel, ec);
+  if (!ec && bytes > 4'000'000)  // (a particle or trajectory file: the link alone, the page stays small)
+    return "<h3>" + html_escape(caption) + "</h3>\n<p class=\"note\"><a href=\"" + url_of(rel) + "\">" +
+           html_escape(rel) + "</a> · " + fmt::format("{:.1f} MB", static_cast<double>(bytes) / 1e6) +
+           "</p>\n";
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
   std::string line;
