@@ -307,8 +307,10 @@ std::string inputs_html(const fs::path& dir, const core::Json& summary,
     const std::string text = read_all(dir / f);
     if (text.empty()) continue;
     s += "<h3>The resolved case: <a href=\"" + url_of(f) + "\">" + html_escape(f) + "</a></h3>\n";
-    s += "<p class=\"note\">Every key with the value the run used, defaults filled in: `erosim run " +
-         html_escape(f) + "` runs it again.</p>\n<pre>" + html_escape(text) + "</pre>\n";
+    s += "<details open><summary>Every key with the value the run used, defaults filled in: <code>erosim "
+         "run " +
+         html_escape(f) + "</code> runs it again.</summary>\n<pre>" + html_escape(text) +
+         "</pre></details>\n";
   }
   return s;
 }
@@ -388,13 +390,13 @@ std::string run_report_html(const fs::path& dir, const core::Json& summary) {
   if (!refs.empty())
     s +=
         "<section id=\"references\"><h2>References</h2>\n<p class=\"note\">The models this case uses and the "
-        "sources of their equations (`erosim describe NAME`, "
+        "sources of their equations (<code>erosim describe NAME</code>, "
         "docs/reference.md).</p>\n<table>\n<tr><th>kind</th>"
         "<th>name</th><th>model</th><th>reference</th></tr>\n" +
         refs + "</table>\n</section>\n";
   s += "<section id=\"provenance\"><h2>Provenance</h2>\n" + provenance_html(summary) + "</section>\n";
-  s += page_end("Written by erosim " EROSIM_VERSION " from the files of this folder; `erosim report " +
-                dir.filename().string() + "` writes it again.");
+  s += page_end("Written by erosim " EROSIM_VERSION " from the files of this folder; <code>erosim report " +
+                html_escape(dir.filename().string()) + "</code> writes it again.");
   return s;
 }
 

@@ -163,8 +163,8 @@ std::string page_start(const std::string& title, const std::string& subtitle,
   return s;
 }
 
-std::string page_end(const std::string& generated_by) {
-  return "</main>\n<footer>" + html_escape(generated_by) + "</footer>\n</body>\n</html>\n";
+std::string page_end(const std::string& generated_by_html) {
+  return "</main>\n<footer>" + generated_by_html + "</footer>\n</body>\n</html>\n";
 }
 
 std::string quantity_table(const std::vector<std::vector<std::string>>& rows,
@@ -408,7 +408,7 @@ std::string csv_html(const fs::path& dir, const std::string& rel, const std::str
   const bool whole = rows.size() <= max_rows;
   if (whole) {
     for (std::size_t i = 0; i < rows.size(); ++i) shown.push_back(i);
-    s += fmt::format(" · {} rows", rows.size());
+    s += fmt::format(" · {} row{}", rows.size(), rows.size() == 1 ? "" : "s");
   } else {
     // evenly spaced rows from the first to the last
     for (std::size_t k = 0; k < max_rows; ++k) shown.push_back(k * (rows.size() - 1) / (max_rows - 1));

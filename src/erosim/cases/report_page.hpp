@@ -30,7 +30,7 @@ std::string verdict_class(const core::Json& v);
 /// The start of the page (doctype, head with the style, the title block) and its end.
 std::string page_start(const std::string& title, const std::string& subtitle,
                        const std::vector<std::pair<std::string, std::string>>& contents);
-std::string page_end(const std::string& generated_by);
+std::string page_end(const std::string& generated_by_html);
 
 /// A table of (label, value, unit) rows.
 std::string quantity_table(const std::vector<std::vector<std::string>>& rows,

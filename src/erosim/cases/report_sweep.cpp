@@ -131,8 +131,8 @@ std::string sweep_report_html(const fs::path& dir, const core::Json& summary) {
   if (!sweep_file.empty())
     prov += "<p class=\"note\">Sweep file <span class=\"mono\">" + html_escape(sweep_file) + "</span>.</p>\n";
   s += "<section id=\"provenance\"><h2>Provenance</h2>\n" + prov + "</section>\n";
-  s += page_end("Written by erosim " EROSIM_VERSION " from the files of this folder; `erosim report " +
-                dir.filename().string() + "` writes it again.");
+  s += page_end("Written by erosim " EROSIM_VERSION " from the files of this folder; <code>erosim report " +
+                html_escape(dir.filename().string()) + "</code> writes it again.");
   return s;
 }
 
