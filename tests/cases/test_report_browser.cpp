@@ -74,9 +74,10 @@ TEST(ReportBrowser, DemoAndCalculatorReportsRenderOfflineWithoutErrors) {
 
   const fs::path shots = dir / "screenshots";
   const fs::path log = dir / "browser.txt";
-  std::string cmd = "/usr/bin/python3 " +
-                    q(std::string(EROSIM_SOURCE_DIR) + "/tests/cases/report_browser.py") + " --browser " +
-                    q(*browser) + " --screenshots " + q(shots);
+  const std::string driver = "/usr/bin/python3 " +
+                             q(std::string(EROSIM_SOURCE_DIR) + "/tests/cases/report_browser.py") +
+                             " --browser " + q(*browser) + " --screenshots " + q(shots);
+  std::string cmd = driver;
   // (appended piecewise: GCC 12 warns falsely, -Wrestrict, on " " + std::string)
   for (const char* page :
        {"report.html", "calculators/stability/report.html", "calculators/jet/report.html"}) {
@@ -97,4 +98,26 @@ TEST(ReportBrowser, DemoAndCalculatorReportsRenderOfflineWithoutErrors) {
   for (const char* png : {"demo-output_report.png", "stability_report.png", "jet_report.png"})
     EXPECT_GT(fs::exists(shots / png) ? fs::file_size(shots / png) : 0u, 10000u) << shots / png;
   std::cout << "screenshots of the reports: " << shots.string() << "\n";
+
+  // The driver itself catches what it checks for: a page with each fault fails with each named.
+  const fs::path bad = dir / "bad";
+  fs::create_directories(bad);
+  erosim::test::write_file(bad / "report.html",
+                           "<!DOCTYPE html><html><body><img src=\"https://example.com/x.png\">"
+                           "<img src=\"missing.png\"><svg width=\"0\" height=\"0\"><rect/></svg>"
+                           "<a href=\"nothere.csv\">csv</a><a href=\"#nope\">x</a>"
+                           "<script>console.error('boom')</script></body></html>");
+  std::string bad_cmd = driver;
+  bad_cmd += ' ';
+  bad_cmd += q(bad / "report.html");
+  bad_cmd += " >";
+  bad_cmd += q(dir / "bad.txt");
+  bad_cmd += " 2>&1";
+  const int bad_status = std::system(bad_cmd.c_str());
+  const std::string said = slurp(dir / "bad.txt");
+  EXPECT_TRUE(WIFEXITED(bad_status) && WEXITSTATUS(bad_status) == 1) << said;
+  for (const char* fault :
+       {"asked the network for https://example.com/x.png", "console error: boom", "image not rendered",
+        "SVG not rendered", "#nope names no element", "nothere.csv"})
+    EXPECT_NE(said.find(fault), std::string::npos) << fault << "\n" << said;
 }
