@@ -108,9 +108,10 @@ struct Verdict {
 };
 
 bool is_verdict_key(const std::string& k) {
+  // what a reader decides on: categories and classes, stable or not, converged or not
   static const std::set<std::string> keys{
-      "verdict", "category",    "erodibility_class", "erosion_group_description", "converged",
-      "at_rest", "hole_filled", "soil_class",        "settling_regime",           "departed"};
+      "verdict",   "category", "erodibility_class", "erosion_group_description",
+      "converged", "at_rest",  "soil_class"};
   return keys.count(k) > 0;
 }
 
