@@ -1,12 +1,16 @@
-// The reports in a real browser (issue 19): the demo's report and two of its calculators' reports,
-// opened from file URLs in headless Chromium with the network off (tests/cases/report_browser.py
-// drives it over the DevTools protocol). They load with no console error and no request off the
-// machine, every image and SVG renders with a size, every link into the folder resolves; a
-// screenshot of each page is left in the scratch folder for a person to look at.
+// The demo's console and report, and the reports in a real browser (issue 19). The demo prints one
+// scour line per output time and ends with the report's path; its page holds the JET scour plots,
+// the depth against time, the calculators' headlines linked to their reports. Then the demo's
+// report and two of its calculators' reports are opened from file URLs in headless Chromium with
+// the network off (tests/cases/report_browser.py drives it over the DevTools protocol). They load
+// with no console error and no request off the machine, every image and SVG renders with a size,
+// every link into the folder resolves; a screenshot of each page is left in the scratch folder for
+// a person to look at. The driver is shown to catch each of those faults on a page made to have them.
 //
 // The browser: $EROSIM_BROWSER, else chromium-headless-shell or chromium on PATH (Debian's
 // packages; scripts/install-deps.sh installs chromium-headless-shell). Without one the test fails
-// saying so, unless EROSIM_SKIP_BROWSER_TEST=1 says this machine has none on purpose: then it skips.
+// saying so, unless EROSIM_SKIP_BROWSER_TEST=1 says this machine has none on purpose: then the
+// browser part skips (the console and page checks still run).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -50,6 +54,37 @@ std::optional<fs::path> find_browser() {
 }  // namespace
 
 TEST(ReportBrowser, DemoAndCalculatorReportsRenderOfflineWithoutErrors) {
+  // The demo, its JET scour shortened (a coarser mesh, 30 s): the same pages, in seconds.
+  // (kept after the test: the screenshots are for a person)
+  const fs::path dir = erosim::test::fresh_dir(erosim::test::process_scratch_dir("erosim_report_browser"));
+  const fs::path demo = dir / "demo-output";
+  const auto r = run_erosim("demo -o " + q(demo) +
+                            " --set time.end_s=30 --set output.interval_s=10 --set mesh.refinement=0.5"
+                            " --set output.vtk=false");
+  ASSERT_EQ(r.code, 0) << r.err;
+
+  // The console: one scour line per output time (10, 20, 30 s), no step lines, the report last.
+  int progress_lines = 0;
+  for (std::size_t p = 0; (p = r.err.find("scour  t = ", p)) != std::string::npos; ++p) ++progress_lines;
+  EXPECT_EQ(progress_lines, 3) << r.err;
+  EXPECT_EQ(r.err.find("scour step"), std::string::npos) << r.err;
+  const std::string last = "report: " + (demo / "report.html").string() + "\n";
+  ASSERT_GE(r.out.size(), last.size());
+  EXPECT_EQ(r.out.substr(r.out.size() - last.size()), last) << r.out;
+
+  // The demo's page: the JET scour plots, its depth against time, the calculators' headlines
+  // linked to their reports, the smooth-soil limitation.
+  const std::string html = slurp(demo / "report.html");
+  int plots = 0;
+  for (std::size_t p = 0; (p = html.find("<svg class=\"plot\"", p)) != std::string::npos; ++p) ++plots;
+  EXPECT_EQ(plots, 3) << "scour against time, shear and profiles";
+  EXPECT_NE(html.find("<a href=\"scour_history.csv\">scour_history.csv</a>"), std::string::npos);
+  EXPECT_NE(html.find("max depth (mm)"), std::string::npos);
+  EXPECT_NE(html.find("<a href=\"calculators/stability/report.html\">"), std::string::npos);
+  EXPECT_NE(html.find("<a href=\"calculators/jet/report.html\">"), std::string::npos);
+  EXPECT_NE(html.find("equilibrium depth "), std::string::npos);  // the JET interpretation's headline
+  EXPECT_NE(html.find("smooth soil: the dissertation"), std::string::npos);
+
   const std::optional<fs::path> browser = find_browser();
   if (!browser) {
     const char* skip = std::getenv("EROSIM_SKIP_BROWSER_TEST");
@@ -61,16 +96,6 @@ TEST(ReportBrowser, DemoAndCalculatorReportsRenderOfflineWithoutErrors) {
               "point EROSIM_BROWSER at one, or set EROSIM_SKIP_BROWSER_TEST=1 to skip this test";
   }
   ASSERT_TRUE(executable("/usr/bin/python3")) << "the browser driver runs on /usr/bin/python3";
-
-  // The demo, its JET scour shortened (a coarser mesh, 30 s): the same pages, in seconds.
-  // (kept after the test: the screenshots are for a person)
-  const fs::path dir = erosim::test::fresh_dir(erosim::test::process_scratch_dir("erosim_report_browser"));
-  const fs::path demo = dir / "demo-output";
-  const auto r = run_erosim("demo -o " + q(demo) +
-                            " --set time.end_s=30 --set output.interval_s=10 --set mesh.refinement=0.5"
-                            " --set output.vtk=false");
-  ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("report: " + (demo / "report.html").string() + "\n"), std::string::npos) << r.out;
 
   const fs::path shots = dir / "screenshots";
   const fs::path log = dir / "browser.txt";
