@@ -105,3 +105,25 @@ TEST(Log, OutputProgressLine) {
   EXPECT_EQ(core::format_duration(200), "3 min 20 s");
   EXPECT_EQ(core::format_duration(7500), "2 h 05 min");
 }
+
+TEST(Log, OutputProgressPrintsAtMostATenthOfTheRunApartAndTheEnd) {
+  core::Logger& log = core::Logger::global();
+  const core::LogLevel level = log.console_level();
+  log.set_console_level(core::LogLevel::info);
+  CaptureCerr c;
+  core::OutputProgress p("DEM", 0, 1.0);
+  for (int k = 1; k <= 100; ++k) p.update(0.01 * k, "KE 1 J");  // a hundred output times
+  p.finish();                                                   // (the end was printed)
+  core::OutputProgress early("pack", 0, 1.0);
+  for (int k = 1; k <= 25; ++k) early.update(0.01 * k);  // settled at a quarter of the run
+  early.finish();
+  log.set_console_level(level);
+  const std::string out = c.text.str();
+  int dem = 0, pack = 0;
+  for (std::size_t q = 0; (q = out.find("DEM  t = ", q)) != std::string::npos; ++q) ++dem;
+  for (std::size_t q = 0; (q = out.find("pack  t = ", q)) != std::string::npos; ++q) ++pack;
+  EXPECT_EQ(dem, 10) << out;  // 0.1, 0.2, ... 1.0
+  EXPECT_NE(out.find("DEM  t = 1 of 1 s (100 %)"), std::string::npos) << out;
+  EXPECT_EQ(pack, 3) << out;  // 0.1, 0.2 and the state it stopped at, 0.25
+  EXPECT_NE(out.find("pack  t = 0.25 of 1 s ( 25 %)"), std::string::npos) << out;
+}

@@ -380,7 +380,7 @@ class CfdDemCase final : public CaseType {
 
     // ---- the coupled run ----
     write_output(0.0);
-    core::Progress progress("CFD-DEM", end_time_);
+    core::OutputProgress progress("CFD-DEM", 0.0, end_time_);  // a line per output time (issue 19)
     const double dtf = settings_.fluid_time_step;
     double next_output = output_interval_;
     const auto n_steps = static_cast<std::int64_t>(std::llround(end_time_ / dtf));

@@ -383,7 +383,7 @@ class DemCaseBase : public CaseType {
       ++frame;
     };
 
-    core::Progress progress("DEM", end_time);
+    core::OutputProgress progress("DEM", sim.time(), end_time);  // a line per output time (issue 19)
     if (!checkpoint_in_) {
       write_output();  // (a resumed run's first state is the last one of the run it continues)
       save_checkpoint();

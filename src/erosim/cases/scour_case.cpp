@@ -192,9 +192,9 @@ class ScourCase final : public CaseType {
 
     const std::vector<double> times = output_times();
     double output_time = 0;
-    // One console line per output time (issue 19); the steps and the flow solves inside them are
-    // detail: log.txt has them, and the console with -v.
-    const core::OutputProgress progress("scour", loop.time(), end_, clock.seconds());
+    // One console line per output time (at most one per tenth of the run, issue 19); the steps and
+    // the flow solves inside them are detail: log.txt has them, and the console with -v.
+    core::OutputProgress progress("scour", loop.time(), end_, clock.seconds());
     for (; next_output < times.size(); ++next_output) {
       const double t_out = times[next_output];
       while (loop.time() < t_out) {
@@ -227,8 +227,8 @@ class ScourCase final : public CaseType {
       core::Stopwatch oc;
       output(ctx, loop, next_output);
       output_time += oc.seconds();
-      core::log_info("{}", progress.line(loop.time(), fmt::format("{}, peak tau {:.1f} Pa",
-                                                                  measure_text(loop), peak(loop.shear()))));
+      progress.update(loop.time(),
+                      fmt::format("{}, peak tau {:.1f} Pa", measure_text(loop), peak(loop.shear())));
     }
     // plots once at the end (`erosim plot OUTDIR` re-renders them; the CSVs are written every output)
     core::Stopwatch pc;

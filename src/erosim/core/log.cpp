@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <ctime>
 #include <iostream>
 
@@ -136,15 +137,37 @@ OutputProgress::OutputProgress(std::string label, double start_time_s, double en
       before_(elapsed_before_s),
       clock_start_(std::chrono::steady_clock::now()) {}
 
+void OutputProgress::update(double time_s, std::string_view measure) {
+  last_time_ = time_s;
+  last_measure_ = measure;
+  // a line when the run reaches the next tenth of its span (and at its end)
+  const double tenth = (end_ - start_) / 10;
+  const double eps = 1e-4 * std::abs(end_ - start_);  // (DEM output times: within half a step)
+  const bool at_end = time_s >= end_ - eps;
+  if (!at_end && tenth > 0 && time_s < start_ + tenth * (tenths_printed_ + 1) - eps) return;
+  if (tenth > 0) tenths_printed_ = std::floor((time_s - start_ + eps) / tenth);
+  printed_ = true;
+  last_printed_ = time_s;
+  log_info("{}", line(time_s, measure));
+}
+
+void OutputProgress::finish() {
+  if (!printed_ || last_printed_ != last_time_) {
+    printed_ = true;
+    last_printed_ = last_time_;
+    log_info("{}", line(last_time_, last_measure_));
+  }
+}
+
 std::string OutputProgress::line(double time_s, std::string_view measure) const {
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start_).count();
   const double span = end_ - start_;
   const double done = span > 0 ? std::clamp((time_s - start_) / span, 0.0, 1.0) : 1.0;
   const double percent = end_ > 0 ? 100 * std::clamp(time_s / end_, 0.0, 1.0) : 100.0;
-  std::string rest = done >= 1  ? "done"
-                     : done > 0 ? "~" + format_duration(elapsed * (1 - done) / done) + " left"
-                                : "";
+  const std::string rest = done >= 1 - 1e-4 ? std::string("done")
+                           : done > 0 ? fmt::format("~{} left", format_duration(elapsed * (1 - done) / done))
+                                      : std::string();
   std::string s = fmt::format("{}  t = {:.6g} of {:.6g} s ({:3.0f} %)  elapsed {}{}{}", label_, time_s, end_,
                               percent, format_duration(before_ + elapsed), rest.empty() ? "" : ", ", rest);
   if (!measure.empty()) s += fmt::format("  {}", measure);

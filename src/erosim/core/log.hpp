@@ -94,20 +94,28 @@ class Progress {
   std::chrono::steady_clock::time_point start_, last_;
 };
 
-/// The progress line of a run at each output time (issue 19): simulated time of the end, percent
+/// The progress line of a run at its output times (issue 19): simulated time of the end, percent
 /// done, wall time elapsed and an estimate of the rest (from the pace so far, over the part of the
 /// run this process does: a resumed run starts at its checkpoint), then the run's key measure.
-///   OutputProgress p("scour", 0, 600); ... log_info("{}", p.line(t, "max depth 1.23 mm"));
+///   OutputProgress p("DEM", 0, 2.0); ... at each output: p.update(t, "KE 1.2e-3 J"); ... p.finish();
+/// update() prints a line at the output time that reaches the next tenth of the run and at the end
+/// (a run that writes a hundred frames prints ten lines, one with ten frames each); finish() prints
+/// the last state reached when the run stopped early (a packing that settled).
 class OutputProgress {
  public:
   /// `elapsed_before_s`: wall time the run spent before the loop (the first flow solve), counted
   /// in the elapsed time but not in the pace.
   OutputProgress(std::string label, double start_time_s, double end_time_s, double elapsed_before_s = 0);
   std::string line(double time_s, std::string_view measure) const;
+  void update(double time_s, std::string_view measure = {});
+  void finish();
 
  private:
   std::string label_;
   double start_, end_, before_;
+  bool printed_ = false;
+  double last_printed_ = 0, last_time_ = 0, tenths_printed_ = 0;
+  std::string last_measure_;
   std::chrono::steady_clock::time_point clock_start_;
 };
 
