@@ -123,6 +123,7 @@ namespace erosim::core {
 
 std::string format_duration(double seconds) {
   if (!(seconds >= 0)) return "?";
+  if (seconds > 1e8) return fmt::format("{:.2g} h", seconds / 3600);  // (an estimate early in a long run)
   if (seconds < 60) return fmt::format("{:.0f} s", seconds);
   const auto total = static_cast<long>(seconds + 0.5);
   if (total < 3600) return fmt::format("{} min {:02d} s", total / 60, static_cast<int>(total % 60));
