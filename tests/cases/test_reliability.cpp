@@ -139,7 +139,7 @@ TEST(Reliability, NumbersOutOfTheirTypeOrNotFiniteAreInputErrors) {
   const fs::path dir = test_scratch_dir("erosim_rel_numbers");
   const std::string run = "run " + q(kTwoSpheres) + " -o out ";
   const std::string bed = "run " + q(kBed) + " -o out ";
-  expect_all({{bed + "--set particles.count=-5", {"particles.count", "-5", "[1, 10000000]"}},
+  expect_all({{bed + "--set particles.count=-5", {"particles.count", "-5", "[1, 100000000]"}},
               {bed + "--set output.threads=1e10", {"output.threads", "[0, 4096]"}},
               {"run " + q(kSource + "/cases/flow/pipe.toml") + " -o out --set solver.max_iterations=1e30",
                {"solver.max_iterations", "at most 9.2e18"}},

@@ -16,6 +16,7 @@
 #include <span>
 
 #include "erosim/cases/case_type.hpp"
+#include "erosim/cases/coupled_setup.hpp"
 #include "erosim/cfd/fv_mesh.hpp"
 #include "erosim/cfd/simple.hpp"
 #include "erosim/cfd/turbulence.hpp"
@@ -33,21 +34,6 @@ namespace erosim::cases {
 namespace {
 
 using dem::Vec3;
-
-/// Run `check`, a check of the cfddem library, whose InputError names only the key path: rethrown
-/// located in `s` (the case file and line, or the --set), so that the message names the file too.
-template <class F>
-decltype(auto) located(const core::Section& s, F&& check) {
-  try {
-    return check();
-  } catch (const core::InputError& e) {
-    if (!e.where().file.empty()) throw;
-    std::string key = e.where().key;
-    const std::string prefix = s.path() + ".";
-    if (key.rfind(prefix, 0) == 0) key.erase(0, prefix.size());
-    throw s.error(key, e.found(), e.expected(), e.hint());
-  }
-}
 
 struct Region {
   std::string name;
@@ -71,6 +57,8 @@ class CfdDemCase final : public CaseType {
  public:
   void configure(const core::Section& root) override {
     const core::Section c = root.section("cfddem");
+    // [fluid], [gravity], [coupling], [void_fraction] (cases/coupled_setup.hpp)
+    settings_ = read_coupled_settings(root);
     end_time_ = c.get_positive("end_time_s");
     settings_.fluid_time_step = c.get_positive("fluid_time_step_s");
     // A fluid step longer than the run would overshoot the end time by a whole step.
@@ -84,45 +72,8 @@ class CfdDemCase final : public CaseType {
       return cfddem::coupling_substeps(settings_.fluid_time_step, dem_dt_, c.key_path("dem_time_step_s"));
     });
 
-    const core::Section f = root.section_or_empty("fluid");
-    settings_.fluid.density = f.get_positive_or("density_kg_per_m3", 1000.0);
-    settings_.fluid.viscosity = f.get_positive_or("viscosity_pa_s", 1e-3);
-    // any registered model (cfd/turbulence.hpp); coupled as CFDEM does it (coupled_solver.cpp)
-    settings_.turbulence = f.get_model_or("turbulence", cfd::turbulence_models(), "laminar");
-    settings_.fluid.pressure_includes_hydrostatic = f.get_bool_or("pressure_includes_hydrostatic", false);
-    const core::Section g = root.section_or_empty("gravity");
-    settings_.fluid.gravity = Vec3::from(g.get_vec3_or("vector_m_per_s2", {0, 0, -9.81}));
-    if (!(dem::norm(settings_.fluid.gravity) <= 1e5))
-      throw g.error("vector_m_per_s2", fmt::format("|g| = {:.4g} m/s2", dem::norm(settings_.fluid.gravity)),
-                    "a gravity of at most 1e5 m/s2 (10 000 g)");
-
-    const core::Section cp = root.section_or_empty("coupling");
-    settings_.drag = cp.get_model_or("drag", cfddem::drag_models(), "di_felice");
-    settings_.forces = cp.has("forces") ? cp.get_strings("forces")
-                                        : std::vector<std::string>{"pressure_gradient", "buoyancy"};
-    settings_.force_options.virtual_mass_coefficient =
-        cp.get_non_negative_or("virtual_mass_coefficient", 0.5);
-    settings_.interpolation = cp.get_choice_or("interpolation", {"cell", "weighted"}, "cell") == "cell"
-                                  ? cfddem::Interpolation::cell
-                                  : cfddem::Interpolation::weighted;
-    located(cp, [&] { cfddem::check_force_list(settings_.forces, settings_.fluid, cp.key_path("forces")); });
-    settings_.key = cp.key_path("drag");
-
     const core::Section v = root.section_or_empty("void_fraction");
     auto& vo = settings_.void_fraction;
-    vo.model = cfddem::void_fraction_model_from_string(
-        v.get_choice_or("model", cfddem::void_fraction_model_names(), "divided"));
-    vo.shells = static_cast<int>(v.get_int_in_range_or("shells", 1, 100, 2));
-    vo.directions = static_cast<int>(v.get_int_in_range_or("directions", 1, 1000, 16));
-    vo.kernel = v.get_choice_or("kernel", {"gaussian", "polynomial"}, "gaussian") == "gaussian"
-                    ? cfddem::KernelShape::gaussian
-                    : cfddem::KernelShape::polynomial;
-    settings_.relaxation = v.get_in_range_or("relaxation", 1e-6, 1.0, 0.5);
-    settings_.limits.cap = v.get_in_range_or("cap", 0.0, 1.0, 0.35);
-    settings_.limits.floor = v.get_in_range_or("floor", 0.0, 1.0, 0.2);
-    if (settings_.limits.floor > settings_.limits.cap)
-      throw v.error("floor", fmt::format("{}", settings_.limits.floor),
-                    fmt::format("<= cap ({})", settings_.limits.cap));
 
     // The apparatus: the rig of [geometry] kind ("column": its keys are in [mesh]).
     rig_ = rigs::make_coupled_rig(root);
@@ -154,51 +105,30 @@ class CfdDemCase final : public CaseType {
     }
     outlet_pressure_ = root.section_or_empty("outlet").get_double_or("pressure_pa", 0.0);
 
-    // Initial and inlet turbulence (asked for only with a turbulence model): k = 1.5 (I U)^2 from
-    // the inlet's superficial velocity (the largest of a history), eps = C_mu^{3/4} k^{3/2} / l with
-    // l = 0.07 x the column width (the developed-duct length scale, l = 0.07 D_h).
-    if (settings_.turbulence != "laminar") {
-      settings_.turbulence_intensity = f.get_in_range_or("turbulence_intensity", 1e-6, 1.0, 0.05);
-      settings_.turbulence_length = f.get_positive_or("turbulence_length_m", 0.07 * rig_->width());
-      double u_ref = std::abs(inlet_velocity_);
-      if (velocity_history_)
-        for (double u : velocity_history_->p) u_ref = std::max(u_ref, std::abs(u));
-      settings_.turbulence_velocity =
-          u_ref > 0 ? f.get_positive_or("turbulence_velocity_m_per_s", u_ref)
-                    : f.get_positive("turbulence_velocity_m_per_s");  // pressure inlet or no flow: say it
-    }
+    // Initial and inlet turbulence (asked for only with a turbulence model): from the inlet's
+    // superficial velocity (the largest of a history) and the column width.
+    double u_ref = std::abs(inlet_velocity_);
+    if (velocity_history_)
+      for (double u : velocity_history_->p) u_ref = std::max(u_ref, std::abs(u));
+    read_coupled_turbulence(settings_, root, rig_->width(), u_ref);
 
-    const auto mats = root.sections("material");
-    if (mats.empty()) throw root.error("material", "no [[material]] table", "at least one [[material]]");
+    // every [[material]] (the grains are of [particles] material, the walls of the first) and the
+    // [contact] slots, as the DEM case types read them
+    materials_ = read_materials(root);
+    contact_ = read_contact_model(root);
     const core::Section ps = root.section("particles");
-    const std::string want = ps.get_string_or("material", mats[0].get_string("name"));
-    bool found = false;
-    for (const auto& mt : mats) {
-      dem::Material x;
-      x.name = mt.get_string("name");
-      x.density = mt.get_positive("density_kg_per_m3");
-      x.youngs_modulus = mt.get_positive("youngs_modulus_pa");
-      x.poisson_ratio = mt.get_in_range_or("poisson_ratio", -0.99, 0.49, 0.3);
-      x.restitution = mt.get_in_range_or("restitution", 0.0, 1.0, 0.5);
-      x.friction = mt.get_non_negative_or("friction", 0.5);
-      x.rolling_friction = mt.get_non_negative_or("rolling_friction", 0.0);
-      if (x.name == want) material_ = x, found = true;
-    }
-    if (!found) throw ps.error("material", "'" + want + "'", "the name of a [[material]]");
-
     source_ = ps.get_choice("source", {"pack", "csv"});
     double dmax = 0;
     if (source_ == "pack") {
-      count_ = ps.get_int_in_range("count", 1, 10'000'000);
-      diameter_ = ps.get_positive("diameter_m");
-      seed_ = static_cast<std::uint64_t>(ps.get_int_in_range_or("seed", 0, std::int64_t{1} << 62, 1));
+      grains_ = read_grains(ps, materials_);
       settle_time_ = ps.get_non_negative_or("settle_time_s", 0.3);
       // the loose cloud the grains are inserted into: the column's cross-section (a cylinder:
       // insert_radius_m about the axis) up to insert_height_m
       insert_height_ = ps.get_positive_or("insert_height_m", 2 * rig_->height());
       insert_region_ = rig_->insertion_region(ps, insert_height_);
-      dmax = diameter_;
+      dmax = grains_.max_diameter();
     } else {
+      grain_material_ = material_or_first(materials_, ps);
       const auto file = ps.get_file("file");
       const auto t = core::CsvTable::read(file);
       t.require_positive("radius_m");
@@ -221,16 +151,14 @@ class CfdDemCase final : public CaseType {
                        "grains that do not overlap at the start");
       }
     }
-    if (vo.model == cfddem::VoidFractionModel::smoothed)
-      vo.bandwidth = 1e-3 * v.get_positive_or("bandwidth_mm", 3e3 * dmax);
-    else
-      v.get_positive_or("bandwidth_mm", 3e3 * dmax);  // asked for, so the key is known
+    finish_void_fraction(settings_, root, dmax);
     // Cells smaller than the grains without the smoothing kernel: error with the ratio and the fix.
     // Before building the mesh: about 6 kB per cell for the coupled PIMPLE, the void fraction and
     // the maps (measured: 200 MB at configure for 128 000 cells), 1 kB per grain.
     core::check_memory_estimate(
         static_cast<double>(rig_->cell_count()) * 6e3 +
-            (source_ == "pack" ? static_cast<double>(count_) : static_cast<double>(csv_x_.size())) * 1e3,
+            (source_ == "pack" ? static_cast<double>(grains_.count) : static_cast<double>(csv_x_.size())) *
+                1e3,
         fmt::format("the {} of {} cells", rig_->name(), rig_->cell_count()), "mesh.cells", "fewer cells");
     mesh_ = rig_->make_mesh();
     // (the check appends .model or .bandwidth_mm to the table's path)
@@ -255,26 +183,24 @@ class CfdDemCase final : public CaseType {
     const double rho = settings_.fluid.density;
 
     // ---- DEM: materials, shared walls, grains ----
-    dem::MaterialTable mt;
-    mt.add(material_);
-    mt.finalize();
     dem::Settings ds;
+    ds.contact = contact_;
     ds.gravity = settings_.fluid.gravity;
     ds.time_step = dem_dt_;
     ds.domain = rig_->dem_domain(rig_->height());
-    dem::Simulation sim(mt, ds);
+    dem::Simulation sim(materials_, ds);
     for (const auto& w : rig_->dem_walls()) sim.walls().push_back(w);
     if (source_ == "pack") {
-      const std::vector<double> radii(static_cast<std::size_t>(count_), diameter_ / 2);
+      const auto radii = grains_.radii();
       // A loose cloud over the whole column height, then settling under gravity without flow.
-      const auto placed =
-          dem::insert_without_overlap(sim, *insert_region_, radii, 0, material_.density, seed_);
+      const auto placed = dem::insert_without_overlap(sim, *insert_region_, radii, grains_.material,
+                                                      materials_[grains_.material].density, grains_.seed);
       if (placed < radii.size())
         core::log_warning("cfddem: placed {} of {} grains (the column is too small for the cloud)", placed,
                           radii.size());
     } else {
       for (std::size_t i = 0; i < csv_x_.size(); ++i)
-        sim.particles().add(csv_x_[i], csv_r_[i], material_.density, 0);
+        sim.particles().add(csv_x_[i], csv_r_[i], materials_[grain_material_].density, grain_material_);
     }
     try {
       sim.setup();
@@ -445,11 +371,12 @@ class CfdDemCase final : public CaseType {
   int substeps_ = 1;
   double inlet_velocity_ = 0, outlet_pressure_ = 0;
   std::optional<PressureHistory> history_, velocity_history_;
-  dem::Material material_;
+  dem::MaterialTable materials_;
+  dem::ContactModel contact_;
   std::string source_;
-  std::int64_t count_ = 0;
-  double diameter_ = 0, settle_time_ = 0, insert_height_ = 0;
-  std::uint64_t seed_ = 1;
+  GrainSpec grains_;
+  int grain_material_ = 0;
+  double settle_time_ = 0, insert_height_ = 0;
   std::vector<Vec3> csv_x_;
   std::vector<double> csv_r_;
   std::vector<Region> regions_;
@@ -487,7 +414,11 @@ void register_cfddem_case(CaseRegistry& r) {
                   {"particles.insert_radius_m", "m", "radius", "<= radius", "cylinder: insertion radius"},
                   {"coupling.drag", "-", "\"di_felice\"", "", "drag model"},
                   {"void_fraction.model", "-", "\"divided\"", "centre|divided|smoothed", "void fraction"},
-                  {"particles.source", "-", "", "pack|csv", "grains"}},
+                  {"particles.source", "-", "", "pack|csv", "grains"},
+                  {"particles.diameter_m", "m", "", "> 0", "pack: one grain size (or particles.gsd)"},
+                  {"particles.gsd", "-", "", "", "pack: CSV size_mm,percent_passing, sampled by mass"},
+                  {"particles.material", "-", "first", "a [[material]] name", "material of the grains"},
+                  {"contact.rolling", "-", "\"force_proportional\"", "", "contact slots as for `dem`"}},
        .reference = "dissertation §2.7.3-2.7.6; Zhou et al. (2010); SPEC §8"},
       [] { return std::make_unique<CfdDemCase>(); });
 }

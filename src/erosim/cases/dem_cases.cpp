@@ -21,6 +21,7 @@
 #include <unordered_set>
 
 #include "erosim/cases/case_type.hpp"
+#include "erosim/cases/coupled_setup.hpp"
 #include "erosim/core/csv.hpp"
 #include "erosim/core/files.hpp"
 #include "erosim/core/interrupt.hpp"
@@ -52,28 +53,9 @@ Vec3 vec(const std::array<double, 3>& a) {
 class DemCaseBase : public CaseType {
  protected:
   void configure_common(const core::Section& root, bool need_end) {
-    read_materials(root);
-    const core::Section g = root.section_or_empty("gravity");
-    settings_.gravity = vec(g.get_vec3_or("vector_m_per_s2", {0, 0, -9.81}));
-    // A centrifuge model runs at up to a few hundred g; 1e300 overflows the forces.
-    if (!(dem::norm(settings_.gravity) <= 1e5))
-      throw g.error("vector_m_per_s2", fmt::format("|g| = {:.4g} m/s2", dem::norm(settings_.gravity)),
-                    "a gravity of at most 1e5 m/s2 (10 000 g)");
-
-    const core::Section c = root.section_or_empty("contact");
-    const std::string normal = c.get_model_or("normal", dem::normal_models(), "hertz");
-    const std::string damping = c.get_model_or("damping", dem::damping_models(), "hertz_mindlin");
-    const std::string tangential = c.get_model_or("tangential", dem::tangential_models(), "mindlin");
-    const std::string rolling = c.get_model_or("rolling", dem::rolling_models(), "force_proportional");
-    const std::string cohesion = c.get_model_or("cohesion", dem::cohesion_models(), "none");
-    settings_.contact = dem::make_contact_model(normal, damping, tangential, rolling, cohesion);
-    auto& cm = settings_.contact;
-    cm.linear_stiffness = c.get_positive_or("linear_stiffness_n_per_m", cm.linear_stiffness);
-    cm.tangential_stiffness_ratio =
-        c.get_positive_or("tangential_stiffness_ratio", cm.tangential_stiffness_ratio);
-    cm.cohesion_factor = c.get_positive_or("cohesion_factor", cm.cohesion_factor);
-    cm.rolling_torque = c.get_non_negative_or("rolling_torque_n_m", cm.rolling_torque);
-    cm.rolling_damping_ratio = c.get_non_negative_or("rolling_damping_ratio", cm.rolling_damping_ratio);
+    materials_ = cases::read_materials(root);
+    settings_.gravity = read_gravity(root);
+    settings_.contact = read_contact_model(root);
 
     const core::Section t = need_end ? root.section("time") : root.section_or_empty("time");
     time_section_ = t;
@@ -136,57 +118,11 @@ class DemCaseBase : public CaseType {
     threads_ = static_cast<int>(o.get_int_in_range_or("threads", 0, 4096, 0));
   }
 
-  void read_materials(const core::Section& root) {
-    const auto mats = root.sections("material");
-    if (mats.empty())
-      throw root.error("material", "no [[material]] table", "at least one [[material]] table");
-    for (const auto& m : mats) {
-      dem::Material x;
-      x.name = m.get_string("name");
-      if (materials_.find(x.name) >= 0)
-        throw m.error("name", "'" + x.name + "'", "a name not used by another material");
-      x.density = m.get_positive("density_kg_per_m3");
-      x.youngs_modulus = m.get_positive("youngs_modulus_pa");
-      x.poisson_ratio = m.get_double_or("poisson_ratio", 0.3);
-      if (!(x.poisson_ratio > -1.0 && x.poisson_ratio < 0.5))
-        throw m.error("poisson_ratio", fmt::format("{}", x.poisson_ratio), "a Poisson ratio in (-1, 0.5)");
-      x.restitution = m.get_in_range_or("restitution", 0.0, 1.0, 0.5);
-      x.friction = m.get_non_negative_or("friction", 0.5);
-      x.rolling_friction = m.get_non_negative_or("rolling_friction", 0.0);
-      x.cohesion_work = m.get_non_negative_or("cohesion_work_j_per_m2", 0.0);
-      materials_.add(x);
-    }
-    for (const auto& p : root.sections("material_pair")) {
-      const auto names = p.get_strings("materials");
-      if (names.size() != 2)
-        throw p.error("materials", fmt::format("{} names", names.size()), "two material names");
-      dem::PairOverride o;
-      o.a = material_index(p, "materials", names[0]);
-      o.b = material_index(p, "materials", names[1]);
-      if (p.has("restitution")) o.restitution = p.get_in_range("restitution", 0.0, 1.0);
-      if (p.has("friction")) o.friction = p.get_non_negative("friction");
-      if (p.has("rolling_friction")) o.rolling_friction = p.get_non_negative("rolling_friction");
-      if (p.has("cohesion_work_j_per_m2")) o.cohesion_work = p.get_non_negative("cohesion_work_j_per_m2");
-      materials_.set_override(o);
-    }
-    materials_.finalize();
-  }
-
  public:
   int material_index(const core::Section& s, const char* key, const std::string& name) const {
-    const int k = materials_.find(name);
-    if (k < 0)
-      throw s.error(key, "'" + name + "'",
-                    "one of the [[material]] names: " + core::join(materials_.names()));
-    return k;
+    return cases::material_index(materials_, s, key, name);
   }
-  int material_or_first(const core::Section& s) const {
-    if (!s.has("material")) {
-      s.get_string_or("material", materials_[0].name);
-      return 0;
-    }
-    return material_index(s, "material", s.get_string("material"));
-  }
+  int material_or_first(const core::Section& s) const { return cases::material_or_first(materials_, s); }
 
  protected:
   void read_walls(const core::Section& root) {
@@ -495,48 +431,6 @@ class DemCaseBase : public CaseType {
   int threads_ = 0;
 };
 
-/// Reads [grains]: `count` grains of `material`, either `diameter_m` (monodisperse) or a grain-size
-/// distribution `gsd` (CSV size_mm,percent_passing) sampled by mass.
-struct GrainSpec {
-  int material = 0;
-  std::size_t count = 0;
-  double diameter = 0;
-  std::optional<geotech::GrainSizeDistribution> gsd;
-  std::uint64_t seed = 1;
-
-  std::vector<double> radii() const {
-    if (!gsd) return std::vector<double>(count, 0.5 * diameter);
-    const auto& g = *gsd;
-    auto d = dem::sample_diameters_by_mass([&g](double u) { return 1e-3 * g.size_at_mass_fraction(u); },
-                                           count, seed);
-    for (double& x : d) x *= 0.5;
-    return d;
-  }
-  double max_diameter() const { return gsd ? 1e-3 * gsd->max_size_mm() : diameter; }
-  double min_diameter() const { return gsd ? 1e-3 * gsd->min_size_mm() : diameter; }
-};
-
-template <class Owner>
-GrainSpec read_grains(const core::Section& s, const Owner& owner) {
-  GrainSpec g;
-  g.material = owner.material_or_first(s);
-  // a bound well above what fits in memory (a grain takes about 0.5 kB): an input error, not an
-  // allocation failure
-  g.count = static_cast<std::size_t>(s.get_int_in_range("count", 1, 100'000'000));
-  if (s.has("gsd")) {
-    g.gsd = geotech::GrainSizeDistribution::read_csv(s.get_file("gsd"));
-    if (!g.gsd->complete())
-      throw s.error("gsd", g.gsd->source(),
-                    "a grading curve from 0 % to 100 % passing (the packing needs D0 and D100)");
-    if (!(g.gsd->min_size_mm() > 0))
-      throw s.error("gsd", "D0 = 0 mm", "a smallest grain size > 0 (the first row at 0 % passing)");
-  } else {
-    g.diameter = s.get_positive("diameter_m");
-  }
-  g.seed = static_cast<std::uint64_t>(s.get_int_in_range_or("seed", 0, std::int64_t{1} << 62, 1));
-  return g;
-}
-
 /// `dem`: particles given one by one (or from a particles.csv, or inserted), walls, time.
 class DemCase final : public DemCaseBase {
  public:
@@ -559,7 +453,7 @@ class DemCase final : public DemCaseBase {
     if (auto f = init.maybe_file("particles_csv")) read_particles_csv(*f);
     const core::Section ins = root.section_or_empty("insertion");
     if (ins.has("count")) {
-      insertion_ = read_grains(ins, *this);
+      insertion_ = read_grains(ins, materials_);
       const Vec3 lo = vec(ins.get_vec3("region_lo_m")), hi = vec(ins.get_vec3("region_hi_m"));
       region_ = dem::Region::box(lo, hi);
     }
@@ -679,7 +573,7 @@ class PackCase final : public DemCaseBase {
  public:
   void configure(const core::Section& root) override {
     configure_common(root, false);
-    grains_ = read_grains(root.section("grains"), *this);
+    grains_ = read_grains(root.section("grains"), materials_);
     const core::Section c = root.section("container");
     shape_ = c.get_choice_or("shape", {"box", "cylinder"}, "box");
     if (shape_ == "box") {
