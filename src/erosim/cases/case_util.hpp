@@ -10,6 +10,7 @@
 #include "erosim/core/csv.hpp"
 #include "erosim/core/output.hpp"
 #include "erosim/core/plot.hpp"
+#include "erosim/geotech/erosion_category.hpp"
 #include "erosim/geotech/settling.hpp"
 
 namespace erosim::cases {
@@ -36,5 +37,9 @@ void write_csv(core::OutputDir& out, const std::string& name, std::vector<std::s
 void save_plot(core::OutputDir& out, const core::PlotSpec& spec, const std::string& name);
 /// The same when the run writes files and plots (ctx.out && ctx.plots), else nothing.
 void save_plot(RunContext& ctx, const core::PlotSpec& spec, const std::string& name);
+
+/// Briaud's erosion-category chart with its six shaded, labelled bands (SPEC §2: "erosion function
+/// on the erosion-category chart"); the caller adds its series (erosion_function_cases.cpp).
+core::PlotSpec erosion_chart_plot(const geotech::ErosionChart& chart, const std::string& title);
 
 }  // namespace erosim::cases

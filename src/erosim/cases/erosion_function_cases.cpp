@@ -89,42 +89,8 @@ core::Json roman_array(const std::vector<int>& categories) {
   return a;
 }
 
-// The erosion-category chart with its six shaded, labelled bands (SPEC §2: "erosion function on the
-// erosion-category chart").
 core::PlotSpec chart_plot(const ErosionChart& chart, const std::string& title) {
-  core::PlotSpec p;
-  p.title = title;
-  p.xlabel = axis_label(chart.basis);
-  p.ylabel = "erosion rate (mm/hr)";
-  p.logx = p.logy = true;
-  p.xrange = std::pair{chart.x_min, chart.x_max};
-  p.yrange = std::pair{chart.rate_min_mm_per_hr, chart.rate_max_mm_per_hr};
-  p.key = "below";
-  static const char* colours[] = {"#d7301f", "#fc8d59", "#fdcc8a", "#d9f0a3", "#78c679", "#2b8cbe"};
-  p.commands.push_back("set format x '10^{%L}'\nset format y '10^{%L}'");
-  for (int k = 1; k <= geotech::erosion_category_count; ++k) {
-    const auto poly = geotech::category_polygon(chart, k);
-    if (poly.size() < 3) continue;
-    std::string cmd = "set object " + std::to_string(k) + " polygon from ";
-    double lx = 0, ly = 0;
-    for (std::size_t i = 0; i <= poly.size(); ++i) {
-      const auto& q = poly[i % poly.size()];
-      if (i) cmd += " to ";
-      cmd += core::format_number(q[0]) + "," + core::format_number(q[1]);
-      if (i < poly.size()) {
-        lx += std::log10(q[0]);
-        ly += std::log10(q[1]);
-      }
-    }
-    cmd += " fc rgb '" + std::string(colours[k - 1]) +
-           "' fillstyle transparent solid 0.45 border lc rgb '#808080' behind";
-    p.commands.push_back(cmd);
-    const double n = static_cast<double>(poly.size());
-    p.commands.push_back("set label " + std::to_string(k) + " '" + geotech::category_roman(k) + "' at " +
-                         core::format_number(std::pow(10.0, lx / n)) + "," +
-                         core::format_number(std::pow(10.0, ly / n)) + " center font ',16' front");
-  }
-  return p;
+  return erosion_chart_plot(chart, title);
 }
 
 /// [erosion_function] + [evaluate] + [classify]
@@ -325,6 +291,44 @@ void register_erosion_function_cases(CaseRegistry& r) {
                      "measured EF: rate_mm_per_hr with shear_stress_pa and/or velocity_m_per_s"}},
          .reference = "Briaud (2008); Briaud (2013); NCHRP Report 915 (2019); dissertation §2.4"},
         [] { return std::make_unique<ErosionFunctionCase>(); });
+}
+
+// The erosion-category chart with its six shaded, labelled bands (SPEC §2: "erosion function on the
+// erosion-category chart").
+core::PlotSpec erosion_chart_plot(const geotech::ErosionChart& chart, const std::string& title) {
+  core::PlotSpec p;
+  p.title = title;
+  p.xlabel = axis_label(chart.basis);
+  p.ylabel = "erosion rate (mm/hr)";
+  p.logx = p.logy = true;
+  p.xrange = std::pair{chart.x_min, chart.x_max};
+  p.yrange = std::pair{chart.rate_min_mm_per_hr, chart.rate_max_mm_per_hr};
+  p.key = "below";
+  static const char* colours[] = {"#d7301f", "#fc8d59", "#fdcc8a", "#d9f0a3", "#78c679", "#2b8cbe"};
+  p.commands.push_back("set format x '10^{%L}'\nset format y '10^{%L}'");
+  for (int k = 1; k <= geotech::erosion_category_count; ++k) {
+    const auto poly = geotech::category_polygon(chart, k);
+    if (poly.size() < 3) continue;
+    std::string cmd = "set object " + std::to_string(k) + " polygon from ";
+    double lx = 0, ly = 0;
+    for (std::size_t i = 0; i <= poly.size(); ++i) {
+      const auto& q = poly[i % poly.size()];
+      if (i) cmd += " to ";
+      cmd += core::format_number(q[0]) + "," + core::format_number(q[1]);
+      if (i < poly.size()) {
+        lx += std::log10(q[0]);
+        ly += std::log10(q[1]);
+      }
+    }
+    cmd += " fc rgb '" + std::string(colours[k - 1]) +
+           "' fillstyle transparent solid 0.45 border lc rgb '#808080' behind";
+    p.commands.push_back(cmd);
+    const double n = static_cast<double>(poly.size());
+    p.commands.push_back("set label " + std::to_string(k) + " '" + geotech::category_roman(k) + "' at " +
+                         core::format_number(std::pow(10.0, lx / n)) + "," +
+                         core::format_number(std::pow(10.0, ly / n)) + " center font ',16' front");
+  }
+  return p;
 }
 
 }  // namespace erosim::cases

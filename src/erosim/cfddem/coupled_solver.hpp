@@ -112,6 +112,11 @@ class CoupledSolver {
   /// The attached turbulence model (nullptr for laminar).
   const cfd::TurbulenceModel* turbulence() const { return turbulence_.get(); }
   const LimitReport& last_limits() const { return limits_; }
+  /// The fluid force on each particle in the last step (N), by the particles' current storage
+  /// index: the drag averaged over the substeps plus the other fluid forces (pressure gradient,
+  /// buoyancy, lift, ...), or the drag alone (`drag_only`); zero for a grain outside the fluid or
+  /// inserted since the step began.
+  std::vector<Vec3> particle_fluid_forces(bool drag_only = false) const;
   /// The pressure in Pa (the solver's kinematic p times rho_f) per cell.
   std::vector<double> pressure_pa() const;
 

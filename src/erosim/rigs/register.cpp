@@ -11,7 +11,8 @@
   X(jet)                    \
   X(bet)
 #define EROSIM_COUPLED_RIGS(X) \
-  X(column)
+  X(column)                    \
+  X(efa_channel)
 // clang-format on
 
 namespace erosim::rigs {

@@ -75,6 +75,11 @@ ClosedFormShear FlowRig::closed_form_shear(const std::string&, const core::Secti
   return {};
 }
 
+void CoupledRig::set_inflow(cfd::IncompressibleFlow& flow, double bulk_velocity, bool) const {
+  flow.set_velocity_inlet("inlet", {0, 0, bulk_velocity});
+  flow.set_pressure_outlet("outlet", 0.0);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Lookup by [geometry] kind
 

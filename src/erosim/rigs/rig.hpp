@@ -19,6 +19,7 @@
 // Layering: rigs uses core, mesh, cfd, scour, cfddem, dem and geotech; none of them uses rigs.
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -153,10 +154,23 @@ std::shared_ptr<const FlowRig> make_flow_rig(const core::Section& root);
 // ---------------------------------------------------------------------------------------------
 // CFD-DEM rigs
 
+/// The sample of a rig that holds one (the numerical EFA's recess): a box the grains fill up to
+/// its top, which is flush with the floor around it.
+struct SampleBed {
+  dem::Vec3 lo, hi;              ///< m; hi.z is the floor level (the original surface)
+  double flow_length_scale = 0;  ///< m, the Moody chart's L (the EFA channel height)
+  double area() const { return (hi.x - lo.x) * (hi.y - lo.y); }  ///< plan area (m^2)
+};
+
 /// A CFD-DEM apparatus: the fluid mesh (patches inlet, outlet and the sides) and the DEM walls it
 /// shares with the grains.
 class CoupledRig : public Rig {
  public:
+  /// The inflow at the bulk (superficial) velocity `bulk_velocity` (m/s) and the outlet at p = 0,
+  /// with the initial velocity field. Default: a uniform +z velocity on `inlet` (the column).
+  virtual void set_inflow(cfd::IncompressibleFlow& flow, double bulk_velocity, bool laminar) const;
+  /// The sample bed, for the rigs that have one (the numerical EFA needs it).
+  virtual std::optional<SampleBed> sample_bed() const { return std::nullopt; }
   virtual mesh::Mesh make_mesh() const = 0;
   /// The DEM walls, normals into the apparatus, of material `material`.
   virtual std::vector<dem::Wall> dem_walls(int material = 0) const = 0;

@@ -1,0 +1,599 @@
+// Case type `numerical_efa`: the erosion function of a granular soil from the Erosion Function
+// Apparatus rebuilt in CFD-DEM (SPEC §9; dissertation §4.2.2-4.2.3, §5.1.1; issue 13;
+// docs/guide/numerical-efa.md).
+//
+//   1. the sample: grains (one size or a GSD, materials and contact slots as for `dem`) poured into
+//      the recess of the `efa_channel` rig, settled, struck off flush with the floor (grains whose
+//      centre is above it removed) and settled again; its porosity reported; checkpointed once
+//      (sample_checkpoint.bin), so every velocity starts from the same sample;
+//   2. one coupled run per velocity, the sample stationary (§4.2.3: "the simulation has been done
+//      separately for each velocity"), the inflow developed;
+//   3. per run: the eroded grains by the rule of cfddem/erosion_measure.hpp, the erosion rate
+//      fitted over the steady window with its resolution and Poisson uncertainty; the shear
+//      stresses: Moody with eps = D50/2 (the dissertation's method, §4.2.3), the bed's: the fluid
+//      force on the sample's grains per sample area, and the mean per-grain tau = F_drag / (pi D^2/4)
+//      of the surface grains (Figs 4-34/4-35);
+//   4. the EF: v_c and tau_c at 0.1 mm/hr by the rule of `erosim interpret efa`
+//      (geotech::value_at_rate), the category on Briaud's chart, erosion_function.csv (directly an
+//      [erosion_function] model = "table" file of the `scour` case), the plots.
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <span>
+
+#include "erosim/cases/case_type.hpp"
+#include "erosim/cases/case_util.hpp"
+#include "erosim/cases/coupled_setup.hpp"
+#include "erosim/cfd/fv_mesh.hpp"
+#include "erosim/cfd/simple.hpp"
+#include "erosim/cfddem/column.hpp"
+#include "erosim/cfddem/coupled_solver.hpp"
+#include "erosim/cfddem/erosion_measure.hpp"
+#include "erosim/core/csv.hpp"
+#include "erosim/core/files.hpp"
+#include "erosim/core/log.hpp"
+#include "erosim/core/process.hpp"
+#include "erosim/core/vtk.hpp"
+#include "erosim/dem/packing.hpp"
+#include "erosim/geotech/erosion_category.hpp"
+#include "erosim/geotech/interpret_efa.hpp"
+#include "erosim/mesh/io.hpp"
+#include "erosim/rigs/rig.hpp"
+
+namespace erosim::cases {
+namespace {
+
+using dem::Vec3;
+
+constexpr double threshold_rate_mm_per_hr = 0.1;  // SPEC §4.1: critical values at 0.1 mm/hr
+
+std::string read_file_bytes(const std::filesystem::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::span<const double> flat(const std::vector<Vec3>& a) {
+  return {reinterpret_cast<const double*>(a.data()), 3 * a.size()};
+}
+
+/// What one velocity run measured.
+struct VelocityResult {
+  double velocity = 0;
+  double tau_moody = 0, tau_bed = 0, tau_grain = 0;  // Pa
+  cfddem::ErosionRate rate;
+  std::size_t eroded_grains = 0;
+  double eroded_mass = 0;  // kg
+  std::vector<cfddem::ErosionSample> history;
+  double wall_time = 0;
+};
+
+class NumericalEfaCase final : public CaseType {
+ public:
+  void configure(const core::Section& root) override {
+    const core::Section c = root.section("numerical_efa");
+    velocities_ = c.get_doubles("velocities_m_per_s");
+    if (velocities_.empty())
+      throw c.error("velocities_m_per_s", "an empty list", "one or more velocities > 0 m/s");
+    for (std::size_t k = 0; k < velocities_.size(); ++k) {
+      if (!(velocities_[k] > 0))
+        throw c.error("velocities_m_per_s", fmt::format("{} m/s at position {}", velocities_[k], k + 1),
+                      "velocities > 0 m/s");
+      if (k > 0 && !(velocities_[k] > velocities_[k - 1]))
+        throw c.error(
+            "velocities_m_per_s",
+            fmt::format("{} m/s after {} m/s (position {})", velocities_[k], velocities_[k - 1], k + 1),
+            "increasing velocities, as the EFA's steps");
+    }
+    run_time_ = c.get_positive("run_time_s");
+    startup_ = c.get_non_negative_or("startup_s", 0.25 * run_time_);
+    if (!(startup_ < run_time_))
+      throw c.error("startup_s", fmt::format("{} s", startup_),
+                    fmt::format("less than run_time_s = {} s", run_time_));
+    settings_ = read_coupled_settings(root);
+    settings_.fluid_time_step = c.get_positive("fluid_time_step_s");
+    if (settings_.fluid_time_step > run_time_)
+      throw c.error("fluid_time_step_s", fmt::format("{} s", settings_.fluid_time_step),
+                    fmt::format("a fluid step no longer than run_time_s = {} s", run_time_));
+    dem_dt_ = c.get_positive("dem_time_step_s");
+    located(c, [&] {
+      return cfddem::coupling_substeps(settings_.fluid_time_step, dem_dt_, c.key_path("dem_time_step_s"));
+    });
+    output_interval_ = c.get_positive_or("output_interval_s", std::min(0.05, run_time_ / 20));
+    if (auto f = c.maybe_file("sample_checkpoint")) {
+      checkpoint_in_ = *f;
+      std::ifstream in(*f, std::ios::binary);
+      std::string head(16, '\0');
+      in.read(head.data(), static_cast<std::streamsize>(head.size()));
+      head.resize(static_cast<std::size_t>(in.gcount()));
+      if (!dem::Simulation::is_checkpoint(head))
+        throw c.error("sample_checkpoint", "not an erosim DEM checkpoint",
+                      "the sample_checkpoint.bin of an earlier numerical_efa run");
+    }
+
+    // the rig: the EFA channel (or another coupled rig with a sample bed)
+    const core::Section geo = root.section_or_empty("geometry");
+    if (!geo.has("kind")) geo.get_string_or("kind", "efa_channel");
+    rig_ = rigs::make_coupled_rig(root);
+    const auto bed = rig_->sample_bed();
+    if (!bed) throw geo.error("kind", "'" + rig_->name() + "'", "a rig with a sample bed (\"efa_channel\")");
+    bed_ = *bed;
+
+    materials_ = read_materials(root);
+    contact_ = read_contact_model(root);
+    const core::Section s = root.section("sample");
+    grains_ = read_grains(s, materials_, false);
+    // the grains to pour: a target porosity of the struck-off sample (default 0.4), poured 30 %
+    // over it so the strike-off leaves a full recess
+    target_porosity_ = s.get_in_range_or("target_porosity", 0.2, 0.7, 0.4);
+    overfill_ = s.get_in_range_or("overfill", 1.0, 3.0, 1.3);
+    settle_time_ = s.get_positive_or("settle_time_s", 0.5);
+    const Vec3 size = bed_.hi - bed_.lo;
+    const double dmax = grains_.max_diameter();
+    if (dmax > size.z || dmax > size.x)
+      throw s.error(grains_.gsd ? "gsd" : "diameter_m", fmt::format("grains up to {:.4g} mm", 1e3 * dmax),
+                    fmt::format("grains smaller than the recess ({:.4g} mm deep, {:.4g} mm long)",
+                                1e3 * size.z, 1e3 * size.x));
+    if (grains_.count == 0) {
+      const double mean_volume = mean_grain_volume();
+      grains_.count = static_cast<std::size_t>(
+          std::ceil(overfill_ * (1 - target_porosity_) * size.x * size.y * size.z / mean_volume));
+    }
+    const core::Section e = root.section_or_empty("erosion");
+    rule_.lift_diameters = e.get_positive_or("lift_diameters", 1.0);
+    rule_.downstream_diameters = e.get_positive_or("downstream_diameters", 1.0);
+
+    // the turbulence (k-epsilon, the dissertation's choice) from the largest velocity
+    read_coupled_turbulence(settings_, root, bed_.flow_length_scale, velocities_.back());
+    finish_void_fraction(settings_, root, dmax);
+    core::check_memory_estimate(
+        static_cast<double>(rig_->cell_count()) * 6e3 + static_cast<double>(grains_.count) * 1e3,
+        fmt::format("the {} of {} cells", rig_->name(), rig_->cell_count()), "geometry.cell_mm",
+        "larger cells");
+    mesh_ = rig_->make_mesh();
+    const core::Section v = root.section_or_empty("void_fraction");
+    located(v, [&] { cfddem::check_resolution(mesh_, dmax, settings_.void_fraction, v.path()); });
+
+    const core::Section f = root.section_or_empty("fluid");
+    water_viscosity_ = settings_.fluid.viscosity;
+    (void)f;
+    const core::Section o = root.section_or_empty("output");
+    write_vtk_ = o.get_bool_or("vtk", true);
+    threads_ = static_cast<int>(o.get_int_in_range_or("threads", 0, 4096, 0));
+    if (auto m = root.section_or_empty("measured").maybe_file("file")) measured_file_ = *m;
+  }
+
+  core::Json run(RunContext& ctx) override {
+    omp_set_num_threads(threads_ > 0 ? threads_ : std::max(1, ctx.threads));
+    const core::Stopwatch clock;
+    const std::string sample = prepare_sample(ctx);
+    std::vector<VelocityResult> results;
+    for (std::size_t k = 0; k < velocities_.size(); ++k) {
+      results.push_back(run_velocity(ctx, sample, k));
+      core::log_info(
+          "numerical_efa: v = {:.3g} m/s: {} ({} grains), tau Moody {:.3g} Pa, bed {:.3g} Pa [{}/{}]",
+          results.back().velocity, rate_text(results.back().rate), results.back().eroded_grains,
+          results.back().tau_moody, results.back().tau_bed, k + 1, velocities_.size());
+    }
+    return report(ctx, results, clock.seconds());
+  }
+
+ private:
+  double mean_grain_volume() const {
+    if (!grains_.gsd) return std::numbers::pi / 6 * std::pow(grains_.diameter, 3);
+    GrainSpec probe = grains_;
+    probe.count = 2000;
+    double v = 0;
+    for (double r : probe.radii()) v += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    return v / 2000.0;
+  }
+
+  dem::Settings dem_settings() const {
+    dem::Settings ds;
+    ds.contact = contact_;
+    ds.gravity = settings_.fluid.gravity;
+    ds.time_step = dem_dt_;
+    ds.domain = rig_->dem_domain(0);
+    return ds;
+  }
+  std::unique_ptr<dem::Simulation> make_simulation() const {
+    auto sim = std::make_unique<dem::Simulation>(materials_, dem_settings());
+    for (const auto& w : rig_->dem_walls()) sim->walls().push_back(w);
+    return sim;
+  }
+
+  /// Pour, settle, strike off flush with the floor, settle again; the checkpoint bytes.
+  std::string prepare_sample(RunContext& ctx) {
+    if (checkpoint_in_) {
+      auto sim = make_simulation();
+      const std::string bytes = read_file_bytes(*checkpoint_in_);
+      try {
+        sim->restore(bytes);
+      } catch (const std::invalid_argument& e) {
+        throw core::InputError({.key = "numerical_efa.sample_checkpoint"}, e.what(),
+                               "the sample_checkpoint.bin of a run with the same materials, contact and rig");
+      }
+      porosity_ = cfddem::box_porosity(sim->particles(), bed_.lo, bed_.hi);
+      sample_grains_ = sim->particles().size();
+      core::log_info("numerical_efa: sample from {} ({} grains, porosity {:.3f})", checkpoint_in_->string(),
+                     sample_grains_, porosity_);
+      return bytes;
+    }
+    const core::Stopwatch clock;
+    auto sim = make_simulation();
+    const Vec3 size = bed_.hi - bed_.lo;
+    const auto radii = grains_.radii();
+    double solid = 0;
+    for (double r : radii) solid += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    // a loose cloud of solid fraction 0.3 over the recess, up to at most the channel's top
+    const double cloud = std::min(solid / (0.3 * size.x * size.y) + 2 * grains_.max_diameter(),
+                                  size.z + rig_->height() - grains_.max_diameter());
+    const auto region = dem::Region::box(bed_.lo, {bed_.hi.x, bed_.hi.y, bed_.lo.z + cloud});
+    const auto placed = dem::insert_without_overlap(*sim, region, radii, grains_.material,
+                                                    materials_[grains_.material].density, grains_.seed, 1e-6);
+    if (placed < radii.size())
+      core::log_warning("numerical_efa: placed {} of {} grains over the recess", placed, radii.size());
+    try {
+      sim->setup();
+    } catch (const std::invalid_argument& e) {
+      throw core::InputError({.key = "numerical_efa.dem_time_step_s"}, e.what(),
+                             "a DEM step within the stability limit");
+    }
+    dem::SettleCriteria sc;
+    sc.max_time = settle_time_;
+    sc.min_time = std::min(0.1, settle_time_);
+    dem::settle(*sim, sc);
+    // strike off: the grains whose centre is above the floor go (the EFA pushes the sample flush)
+    auto& p = sim->particles();
+    std::vector<char> keep(p.size());
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const auto& x = p.x[i];
+      keep[i] = x.z <= bed_.hi.z && x.x >= bed_.lo.x && x.x <= bed_.hi.x;
+      kept += keep[i] != 0;
+    }
+    p.compact(keep);
+    for (auto& v : p.v) v = {};
+    for (auto& w : p.w) w = {};
+    sim->invalidate_neighbours();
+    dem::settle(*sim, sc);
+    porosity_ = cfddem::box_porosity(p, bed_.lo, bed_.hi);
+    sample_grains_ = p.size();
+    core::log_info(
+        "numerical_efa: sample of {} grains (of {} poured), porosity {:.3f} (target {:.3f}) in {:.1f} s",
+        kept, radii.size(), porosity_, target_porosity_, clock.seconds());
+    if (std::abs(porosity_ - target_porosity_) > 0.03)
+      core::log_warning(
+          "numerical_efa: the sample's porosity {:.3f} is {:.3f} from the target {:.3f}: the packing of "
+          "these grains "
+          "and contacts settles there (a lower [[material]] friction during deposition packs denser)",
+          porosity_, porosity_ - target_porosity_, target_porosity_);
+    std::string bytes = sim->checkpoint();
+    if (ctx.out) {
+      core::write_file_atomic(ctx.out->path("sample_checkpoint.bin"), bytes);
+      ctx.out->record(ctx.out->path("sample_checkpoint.bin"));
+    }
+    return bytes;
+  }
+
+  /// The surface grains (of the sample, centre within one D50 of the original surface): the sum of
+  /// their drag's x component per sample plan area (the bed shear stress the coupled run transmits
+  /// to the sample's top layer), and the mean per-grain tau = F_drag,x / (pi D^2 / 4) (Figs
+  /// 4-34/4-35). The pressure-gradient force is left out: on meshes of grain-sized cells it is
+  /// dominated by the stagnation at the recess's downstream lip (measured: -0.05 N on the surface
+  /// layer at 1.5 m/s, against a drag of +0.04 N), which the EFA's flush sample does not have.
+  void bed_stresses(const cfddem::CoupledSolver& solver, const dem::Simulation& sim,
+                    const cfddem::ErodedLedger& ledger, double& tau_bed, double& tau_grain) const {
+    const auto drag = solver.particle_fluid_forces(true);
+    const auto& p = sim.particles();
+    const double d50 = grains_.d50();
+    double fx = 0, sum = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (!ledger.in_sample(p.id[i]) || p.x[i].z < bed_.hi.z - d50) continue;
+      fx += drag[i].x;
+      const double d = 2 * p.radius[i];
+      sum += drag[i].x / (0.25 * std::numbers::pi * d * d);
+      ++n;
+    }
+    tau_bed = fx / bed_.area();
+    tau_grain = n ? sum / static_cast<double>(n) : 0.0;
+  }
+
+  VelocityResult run_velocity(RunContext& ctx, const std::string& sample, std::size_t k) {
+    const core::Stopwatch clock;
+    VelocityResult r;
+    r.velocity = velocities_[k];
+    auto sim = make_simulation();
+    sim->restore(sample);
+    const double t0 = sim->time();
+    const double rho = settings_.fluid.density;
+    const cfd::FvMesh fv(mesh_);
+    cfd::IncompressibleFlow flow(fv, settings_.fluid.viscosity / rho);
+    rig_->set_inflow(flow, r.velocity, settings_.turbulence == "laminar");
+    auto cs = settings_;
+    cs.clear_fluid_patches = {"inlet"};
+    if (cs.turbulence != "laminar") cs.turbulence_velocity = r.velocity;
+    cs.key = "coupling.drag";
+    cfddem::CoupledSolver solver(mesh_, flow, *sim, cs);
+    cfddem::ErodedLedger ledger(sim->particles(), bed_.lo,
+                                {bed_.hi.x, bed_.hi.y, bed_.hi.z + grains_.max_diameter()}, bed_.hi.z, rule_);
+
+    const std::string tag = fmt::format("v{:02d}", k + 1);
+    std::unique_ptr<core::CsvWriter> history;
+    if (ctx.out)
+      history = std::make_unique<core::CsvWriter>(
+          ctx.out->path(fmt::format("erosion_history_{}.csv", tag)),
+          std::vector<std::string>{"time_s", "eroded_grains", "eroded_mass_kg", "eroded_depth_mm",
+                                   "bed_shear_stress_pa", "grain_shear_stress_pa", "particles"});
+    const double bulk = (1 - porosity_) * bed_.area();
+    double tau_bed_sum = 0, tau_grain_sum = 0;
+    int tau_n = 0;
+    auto sample_now = [&](double t) {
+      ledger.update(sim->particles());
+      r.history.push_back({t, ledger.eroded_grains(), ledger.eroded_volume()});
+      double tb = 0, tg = 0;
+      bed_stresses(solver, *sim, ledger, tb, tg);
+      if (t >= startup_) tau_bed_sum += tb, tau_grain_sum += tg, ++tau_n;
+      if (history)
+        history->row({t, static_cast<double>(ledger.eroded_grains()),
+                      ledger.eroded_mass(materials_[grains_.material].density),
+                      1e3 * ledger.eroded_volume() / bulk, tb, tg,
+                      static_cast<double>(sim->particles().size())});
+    };
+    sample_now(0.0);
+    core::Progress progress(fmt::format("numerical EFA v = {:.3g} m/s", r.velocity), run_time_);
+    const double dtf = settings_.fluid_time_step;
+    const auto n_steps = static_cast<std::int64_t>(std::llround(run_time_ / dtf));
+    double next_output = output_interval_;
+    for (std::int64_t s = 1; s <= n_steps; ++s) {
+      solver.step();
+      const double t = static_cast<double>(s) * dtf;
+      if (t >= next_output - 0.5 * dtf || s == n_steps) {
+        sample_now(t);
+        next_output += output_interval_;
+        progress.update(t, fmt::format("{} grains eroded", ledger.eroded_grains()));
+      }
+    }
+    progress.finish();
+    (void)t0;
+    r.rate =
+        cfddem::fit_erosion_rate(r.history, startup_, porosity_, bed_.area(), ledger.mean_grain_volume());
+    r.eroded_grains = ledger.eroded_grains();
+    r.eroded_mass = ledger.eroded_mass(materials_[grains_.material].density);
+    r.tau_bed = tau_n ? tau_bed_sum / tau_n : 0.0;
+    r.tau_grain = tau_n ? tau_grain_sum / tau_n : 0.0;
+    geotech::EfaChannel ch;
+    ch.length_scale_m = bed_.flow_length_scale;
+    ch.roughness_m = 0.5 * grains_.d50();  // eps = D50 / 2 (§4.2.3)
+    ch.water_density_kg_per_m3 = rho;
+    ch.water_viscosity_pa_s = water_viscosity_;
+    r.tau_moody = geotech::efa_shear_stress_pa(r.velocity, ch);
+    if (ctx.out) {
+      history->close();
+      ctx.out->record(ctx.out->path(fmt::format("erosion_history_{}.csv", tag)));
+      if (write_vtk_) write_vtk(ctx, *sim, flow, solver, tag);
+    }
+    r.wall_time = clock.seconds();
+    return r;
+  }
+
+  void write_vtk(RunContext& ctx, const dem::Simulation& sim, const cfd::IncompressibleFlow& flow,
+                 const cfddem::CoupledSolver& solver, const std::string& tag) const {
+    const auto dir = ctx.out->vtk_dir();
+    const auto p_pa = solver.pressure_pa();
+    const auto ff = dir / fmt::format("fluid_{}.vtu", tag);
+    mesh::write_mesh_vtu(ff, mesh_,
+                         {{"void_fraction", solver.void_fraction(), 1},
+                          {"velocity", flat(flow.U.cells), 3},
+                          {"pressure_pa", p_pa, 1}});
+    ctx.out->record(ff);
+    const auto& p = sim.particles();
+    const auto pf = dir / fmt::format("particles_{}.vtp", tag);
+    std::vector<core::VtkField> fields;
+    fields.push_back(core::VtkField::integer("id", p.id));
+    fields.push_back(core::VtkField::scalar("radius", p.radius));
+    fields.push_back(core::VtkField::vector("velocity", core::VtkVec3::interleaved(flat(p.v))));
+    core::VtkOptions opt;
+    opt.encoding = p.size() > 2000 ? core::VtkEncoding::appended_raw : core::VtkEncoding::ascii;
+    core::write_vtp_points(pf, core::VtkVec3::interleaved(flat(p.x)), fields, opt);
+    ctx.out->record(pf);
+  }
+
+  static std::string rate_text(const cfddem::ErosionRate& r) {
+    if (r.below_resolution) return fmt::format("below resolution (< {:.3g} mm/hr)", r.upper_bound_mm_per_hr);
+    return fmt::format("{:.3g} +- {:.2g} mm/hr", r.rate_mm_per_hr, r.uncertainty_mm_per_hr);
+  }
+
+  /// The rates the EF's thresholds and category use: a run below its resolution counts as not
+  /// eroding (0) only when its upper bound is below the 0.1 mm/hr threshold; otherwise it says
+  /// nothing about 0.1 mm/hr and is left out (NaN), so the threshold is extrapolated, and says so.
+  static std::vector<double> usable_rates(const std::vector<VelocityResult>& rs) {
+    std::vector<double> z;
+    for (const auto& r : rs)
+      z.push_back(!r.rate.below_resolution                                  ? r.rate.rate_mm_per_hr
+                  : r.rate.upper_bound_mm_per_hr < threshold_rate_mm_per_hr ? 0.0
+                                                                            : std::nan(""));
+    return z;
+  }
+
+  static core::Json threshold_json(const std::vector<double>& x, const std::vector<double>& z) {
+    std::vector<double> xs, zs;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (std::isfinite(z[i])) xs.push_back(x[i]), zs.push_back(z[i]);
+    core::Json j = core::Json::object();
+    if (xs.empty()) {
+      j["value"] = core::Json();
+      j["method"] = "no run resolved a rate";
+      j["extrapolated"] = true;
+      return j;
+    }
+    const auto t = geotech::value_at_rate(xs, zs, threshold_rate_mm_per_hr);
+    j["value"] = std::isfinite(t.value) ? core::Json(t.value) : core::Json();
+    j["method"] = t.method;
+    j["extrapolated"] = !t.bracketed;
+    return j;
+  }
+
+  core::Json report(RunContext& ctx, const std::vector<VelocityResult>& rs, double wall) {
+    std::vector<double> v, tau;
+    for (const auto& r : rs) v.push_back(r.velocity), tau.push_back(r.tau_moody);
+    const auto z = usable_rates(rs);
+    core::Json out = core::Json::object();
+    out["sample_grains"] = sample_grains_;
+    out["sample_porosity"] = porosity_;
+    out["d50_mm"] = 1e3 * grains_.d50();
+    out["critical_velocity"] = threshold_json(v, z);
+    out["critical_shear_stress"] = threshold_json(tau, z);
+    {
+      std::vector<double> tz, zz;
+      for (std::size_t i = 0; i < z.size(); ++i)
+        if (std::isfinite(z[i])) tz.push_back(tau[i]), zz.push_back(z[i]);
+      const auto cls = geotech::classify(geotech::erosion_chart(geotech::ErosionBasis::shear_stress), tz, zz);
+      out["category"] =
+          cls.overall ? geotech::category_roman(cls.overall) : std::string("none (no resolved rate)");
+    }
+    core::Json table = core::Json::array();
+    for (const auto& r : rs) {
+      core::Json j = core::Json::object();
+      j["velocity_m_per_s"] = r.velocity;
+      j["shear_stress_moody_pa"] = r.tau_moody;
+      j["shear_stress_bed_pa"] = r.tau_bed;
+      j["shear_stress_grain_pa"] = r.tau_grain;
+      j["rate_mm_per_hr"] = r.rate.rate_mm_per_hr;
+      j["rate_uncertainty_mm_per_hr"] = r.rate.uncertainty_mm_per_hr;
+      j["resolution_mm_per_hr"] = r.rate.resolution_mm_per_hr;
+      j["below_resolution"] = r.rate.below_resolution;
+      j["eroded_grains"] = r.eroded_grains;
+      j["eroded_mass_kg"] = r.eroded_mass;
+      j["wall_time_s"] = r.wall_time;
+      table.push_back(j);
+    }
+    out["runs"] = table;
+    out["wall_time_s"] = wall;
+    if (!ctx.out) return out;
+    write_csv(*ctx.out, "numerical_efa.csv",
+              {"velocity_m_per_s", "shear_stress_moody_pa", "shear_stress_bed_pa", "shear_stress_grain_pa",
+               "rate_mm_per_hr", "rate_uncertainty_mm_per_hr", "resolution_mm_per_hr", "status",
+               "eroded_grains", "eroded_mass_kg", "wall_time_s"},
+              [&](core::CsvWriter& w) {
+                for (const auto& r : rs)
+                  w.row_text({core::format_number(r.velocity), core::format_number(r.tau_moody),
+                              core::format_number(r.tau_bed), core::format_number(r.tau_grain),
+                              core::format_number(r.rate.rate_mm_per_hr),
+                              core::format_number(r.rate.uncertainty_mm_per_hr),
+                              core::format_number(r.rate.resolution_mm_per_hr),
+                              r.rate.below_resolution ? "below_resolution" : "measured",
+                              std::to_string(r.eroded_grains), core::format_number(r.eroded_mass),
+                              core::format_number(r.wall_time)});
+              });
+    // The EF as the scour case's [erosion_function] model = "table": the resolved points, rates
+    // made non-decreasing (a table EF must be; a dip is counting noise within the uncertainty).
+    write_csv(*ctx.out, "erosion_function.csv", {"shear_stress_pa", "rate_mm_per_hr"},
+              [&](core::CsvWriter& w) {
+                double last = 0;
+                for (std::size_t i = 0; i < rs.size(); ++i) {
+                  if (!std::isfinite(z[i])) continue;
+                  last = std::max(last, z[i]);
+                  w.row({tau[i], last});
+                }
+              });
+    plot(ctx, rs, z);
+    return out;
+  }
+
+  void plot(RunContext& ctx, const std::vector<VelocityResult>& rs, const std::vector<double>& z) const {
+    for (const auto basis : {geotech::ErosionBasis::velocity, geotech::ErosionBasis::shear_stress}) {
+      const bool by_v = basis == geotech::ErosionBasis::velocity;
+      core::PlotSpec p =
+          erosion_chart_plot(geotech::erosion_chart(basis),
+                             by_v ? "Numerical EFA: erosion rate against velocity"
+                                  : "Numerical EFA: erosion rate against shear stress (Moody, eps = D50/2)");
+      core::PlotSeries pts{
+          .title = "CFD-DEM (this run)", .style = "points", .options = "pt 7 ps 1.3 lc rgb '#1f3a93'"};
+      core::PlotSeries bounds{.title = "below resolution (upper bound)",
+                              .style = "points",
+                              .options = "pt 11 ps 1.5 lc rgb '#1f3a93'"};
+      for (std::size_t i = 0; i < rs.size(); ++i) {
+        const double x = by_v ? rs[i].velocity : rs[i].tau_moody;
+        if (rs[i].rate.below_resolution) {
+          bounds.x.push_back(x), bounds.y.push_back(rs[i].rate.upper_bound_mm_per_hr);
+        } else if (z[i] > 0) {
+          pts.x.push_back(x), pts.y.push_back(z[i]);
+        }
+      }
+      if (!pts.x.empty()) p.series.push_back(std::move(pts));
+      if (!bounds.x.empty()) p.series.push_back(std::move(bounds));
+      save_plot(ctx, p, by_v ? "erosion_function_velocity" : "erosion_function_shear");
+    }
+    core::PlotSpec h;
+    h.title = "Eroded depth against time, one run per velocity";
+    h.xlabel = "time (s)";
+    h.ylabel = "eroded depth (mm)";
+    const double bulk = (1 - porosity_) * bed_.area();
+    for (const auto& r : rs) {
+      core::PlotSeries s{.title = fmt::format("{:.3g} m/s", r.velocity), .style = "lines", .options = "lw 2"};
+      for (const auto& e : r.history) s.x.push_back(e.time_s), s.y.push_back(1e3 * e.eroded_volume_m3 / bulk);
+      h.series.push_back(std::move(s));
+    }
+    save_plot(ctx, h, "eroded_depth_vs_time");
+  }
+
+  cfddem::CoupledSettings settings_;
+  std::shared_ptr<const rigs::CoupledRig> rig_;
+  rigs::SampleBed bed_;
+  mesh::Mesh mesh_;
+  dem::MaterialTable materials_;
+  dem::ContactModel contact_;
+  GrainSpec grains_;
+  cfddem::ErosionRule rule_;
+  std::vector<double> velocities_;
+  double run_time_ = 0, startup_ = 0, dem_dt_ = 0, output_interval_ = 0;
+  double target_porosity_ = 0.4, overfill_ = 1.3, settle_time_ = 0.5, water_viscosity_ = 1e-3;
+  double porosity_ = 0;
+  std::size_t sample_grains_ = 0;
+  std::optional<std::filesystem::path> checkpoint_in_, measured_file_;
+  bool write_vtk_ = true;
+  int threads_ = 0;
+};
+
+}  // namespace
+
+void register_numerical_efa_case(CaseRegistry& r) {
+  auto params = rigs::coupled_rigs().find("efa_channel")->info.params;
+  const std::vector<core::ParamSpec> own = {
+      {"numerical_efa.velocities_m_per_s", "m/s", "", "increasing, > 0", "one coupled run per velocity"},
+      {"numerical_efa.run_time_s", "s", "", "> 0", "simulated time per velocity"},
+      {"numerical_efa.startup_s", "s", "run_time / 4", "< run_time_s",
+       "start-up transient left out of the fit"},
+      {"numerical_efa.fluid_time_step_s", "s", "", "> 0", "fluid step (§4.2.2: 1e-3 s)"},
+      {"numerical_efa.dem_time_step_s", "s", "", "divides the fluid step", "DEM step"},
+      {"numerical_efa.output_interval_s", "s", "min(0.05, run_time / 20)", "> 0", "eroded-mass sampling"},
+      {"numerical_efa.sample_checkpoint", "-", "none", "file", "reuse the sample of an earlier run"},
+      {"sample.diameter_m", "m", "", "> 0, < recess depth", "one grain size (or sample.gsd)"},
+      {"sample.gsd", "-", "", "CSV", "size_mm,percent_passing, sampled by mass"},
+      {"sample.count", "-", "from target_porosity", ">= 1", "grains poured"},
+      {"sample.target_porosity", "-", "0.4", "[0.2, 0.7]", "porosity the poured count aims at"},
+      {"sample.overfill", "-", "1.3", "[1, 3]", "grains poured over the target, struck off"},
+      {"sample.material", "-", "first", "a [[material]]", "material of the grains"},
+      {"erosion.lift_diameters", "-", "1", "> 0", "eroded: centre above the surface by this many D"},
+      {"erosion.downstream_diameters", "-", "1", "> 0", "eroded: beyond the sample's edge by this many D"},
+      {"fluid.turbulence", "-", "\"laminar\"", "a turbulence model", "k_epsilon is the dissertation's"}};
+  params.insert(params.end(), own.begin(), own.end());
+  r.add(
+      {.name = "numerical_efa",
+       .doc = "erosion function of a granular sample from the EFA in CFD-DEM: one coupled run per velocity, "
+              "eroded mass -> rate with resolution and Poisson uncertainty, Moody / bed / grain shear, "
+              "v_c and tau_c at 0.1 mm/hr, the category; the EF as a scour table",
+       .params = params,
+       .reference = "dissertation §4.2.2-4.2.3, §5.1.1; SPEC §9"},
+      [] { return std::make_unique<NumericalEfaCase>(); });
+}
+
+}  // namespace erosim::cases

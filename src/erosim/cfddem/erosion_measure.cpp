@@ -1,0 +1,126 @@
+#include "erosim/cfddem/erosion_measure.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace erosim::cfddem {
+
+namespace {
+double sphere_volume(double r) {
+  return 4.0 / 3.0 * std::numbers::pi * r * r * r;
+}
+/// Volume of the sphere of radius r centred at height zc between the planes z = a and z = b (a < b):
+/// the integral of pi (r^2 - (z - zc)^2) dz over the overlap.
+double sphere_slab_volume(double r, double zc, double a, double b) {
+  const double lo = std::max(a, zc - r) - zc, hi = std::min(b, zc + r) - zc;
+  if (hi <= lo) return 0;
+  const auto F = [r](double s) { return r * r * s - s * s * s / 3.0; };
+  return std::numbers::pi * (F(hi) - F(lo));
+}
+constexpr double seconds_per_hour = 3600.0;
+}  // namespace
+
+ErodedLedger::ErodedLedger(const dem::Particles& p, const dem::Vec3& lo, const dem::Vec3& hi, double surface,
+                           ErosionRule rule)
+    : lo_(lo), hi_(hi), surface_(surface), rule_(rule) {
+  std::int64_t max_id = -1;
+  for (auto id : p.id) max_id = std::max(max_id, id);
+  state_.assign(static_cast<std::size_t>(max_id + 1), -1);
+  volume_.assign(state_.size(), 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto& x = p.x[i];
+    if (x.x < lo.x || x.x > hi.x || x.y < lo.y || x.y > hi.y || x.z < lo.z || x.z > hi.z) continue;
+    const auto id = static_cast<std::size_t>(p.id[i]);
+    state_[id] = 0;
+    volume_[id] = sphere_volume(p.radius[i]);
+    ++sample_count_;
+    sample_volume_ += volume_[id];
+  }
+}
+
+std::size_t ErodedLedger::update(const dem::Particles& p) {
+  std::size_t fresh = 0;
+  auto erode = [&](std::size_t id) {
+    state_[id] = 1;
+    ++eroded_count_;
+    eroded_volume_ += volume_[id];
+    ++fresh;
+  };
+  seen_.assign(state_.size(), 0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto id = p.id[i];
+    if (id < 0 || static_cast<std::size_t>(id) >= state_.size()) continue;  // inserted later
+    const auto k = static_cast<std::size_t>(id);
+    seen_[k] = 1;
+    if (state_[k] != 0) continue;
+    const double d = 2 * p.radius[i];
+    const auto& x = p.x[i];
+    const bool lifted = x.z > surface_ + rule_.lift_diameters * d;
+    const bool carried =
+        x.x > hi_.x + rule_.downstream_diameters * d || x.x < lo_.x - rule_.downstream_diameters * d;
+    if (lifted || carried) erode(k);
+  }
+  // grains of the sample no longer in the simulation left through the outlet
+  for (std::size_t k = 0; k < state_.size(); ++k)
+    if (state_[k] == 0 && !seen_[k]) erode(k);
+  return fresh;
+}
+
+double ErodedLedger::mean_grain_volume() const {
+  return sample_count_ ? sample_volume_ / static_cast<double>(sample_count_) : 0.0;
+}
+
+bool ErodedLedger::in_sample(std::int64_t id) const {
+  return id >= 0 && static_cast<std::size_t>(id) < state_.size() && state_[static_cast<std::size_t>(id)] == 0;
+}
+bool ErodedLedger::is_eroded(std::int64_t id) const {
+  return id >= 0 && static_cast<std::size_t>(id) < state_.size() && state_[static_cast<std::size_t>(id)] == 1;
+}
+
+ErosionRate fit_erosion_rate(const std::vector<ErosionSample>& history, double t_start, double porosity,
+                             double area_m2, double mean_grain_volume_m3) {
+  ErosionRate r;
+  std::vector<const ErosionSample*> w;
+  for (const auto& s : history)
+    if (s.time_s >= t_start) w.push_back(&s);
+  if (w.size() < 2 || !(area_m2 > 0) || !(porosity < 1)) return r;
+  const double bulk = (1 - porosity) * area_m2;  // m^3 of solid per m of eroded depth
+  // least-squares slope of z(t) = V(t) / bulk
+  double st = 0, sz = 0;
+  for (const auto* s : w) st += s->time_s, sz += s->eroded_volume_m3 / bulk;
+  const double n = static_cast<double>(w.size()), tm = st / n, zm = sz / n;
+  double num = 0, den = 0;
+  for (const auto* s : w) {
+    const double dt = s->time_s - tm;
+    num += dt * (s->eroded_volume_m3 / bulk - zm);
+    den += dt * dt;
+  }
+  const double to_mm_per_hr = 1e3 * seconds_per_hour;
+  r.window_s = w.back()->time_s - w.front()->time_s;
+  r.grains_in_window = w.back()->eroded_grains - w.front()->eroded_grains;
+  r.resolution_mm_per_hr = r.window_s > 0 ? mean_grain_volume_m3 / bulk / r.window_s * to_mm_per_hr : 0.0;
+  if (r.grains_in_window == 0) {
+    r.below_resolution = true;
+    r.upper_bound_mm_per_hr = 1.84 * r.resolution_mm_per_hr;  // Gehrels (1986), 84 % upper limit of 0
+    r.uncertainty_mm_per_hr = r.upper_bound_mm_per_hr;
+    return r;
+  }
+  r.rate_mm_per_hr = den > 0 ? std::max(0.0, num / den) * to_mm_per_hr : 0.0;
+  r.uncertainty_mm_per_hr = r.rate_mm_per_hr / std::sqrt(static_cast<double>(r.grains_in_window));
+  return r;
+}
+
+double box_porosity(const dem::Particles& p, const dem::Vec3& lo, const dem::Vec3& hi) {
+  const double box = (hi.x - lo.x) * (hi.y - lo.y) * (hi.z - lo.z);
+  if (!(box > 0)) return 1.0;
+  double solid = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto& x = p.x[i];
+    if (x.x < lo.x || x.x > hi.x || x.y < lo.y || x.y > hi.y) continue;
+    solid += sphere_slab_volume(p.radius[i], x.z, lo.z, hi.z);
+  }
+  return 1.0 - solid / box;
+}
+
+}  // namespace erosim::cfddem

@@ -1,0 +1,125 @@
+// End-to-end tests of the `numerical_efa` case type (issue 13) through the erosim executable: the
+// output contract of a tiny numerical EFA (a short channel, two velocities of a few hundredths of
+// a second: about 10 s), the reuse of its sample checkpoint, the EF file read back as a scour
+// [erosion_function] table, and the bad input of the issue (exit 2 with the key named).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "cli_test_util.hpp"
+#include "erosim/core/json.hpp"
+
+namespace fs = std::filesystem;
+using erosim::test::q;
+using erosim::test::run_erosim;
+using erosim::test::slurp;
+using erosim::test::test_scratch_dir;
+using erosim::test::write_file;
+
+namespace {
+
+const std::string kMaterials = R"(
+[[material]]
+name = "wall"
+density_kg_per_m3 = 7850
+youngs_modulus_pa = 1e9
+[[material]]
+name = "sand"
+density_kg_per_m3 = 2650
+youngs_modulus_pa = 1e6
+rolling_friction = 0.1
+)";
+
+/// A tiny numerical EFA: a 30 mm wide channel, 5 mm grains in a 10 mm recess, laminar.
+std::string tiny(const std::string& efa_extra = {}, const std::string& sample_extra = {},
+                 const std::string& extra = {}) {
+  return "[case]\ntype = \"numerical_efa\"\n"
+         "[numerical_efa]\nvelocities_m_per_s = [0.5, 1.0]\nrun_time_s = 0.02\nstartup_s = 0.005\n"
+         "fluid_time_step_s = 1e-3\ndem_time_step_s = 5e-5\n" +
+         efa_extra +
+         "[geometry]\nkind = \"efa_channel\"\nchannel_width_mm = 30\nchannel_height_mm = 20\n"
+         "upstream_length_mm = 20\nsample_length_mm = 20\ndownstream_length_mm = 20\nrecess_depth_mm = 10\n"
+         "cell_mm = 10\n"
+         "[sample]\ndiameter_m = 0.005\nmaterial = \"sand\"\nsettle_time_s = 0.1\n" +
+         sample_extra + kMaterials + extra;
+}
+
+struct CaseRun {
+  erosim::test::CliResult cli;
+  fs::path dir, out;
+};
+
+CaseRun run_case(const std::string& body, const std::string& args = {}) {
+  const fs::path dir = test_scratch_dir("erosim_numerical_efa");
+  const fs::path file = write_file(dir / "case.toml", body);
+  const fs::path out = dir / "out";
+  return {run_erosim("run " + q(file) + " -o " + q(out) + " --threads 1 --no-plots " + args), dir, out};
+}
+
+}  // namespace
+
+TEST(NumericalEfaCase, WritesTheErosionFunctionAndEveryRunsHistory) {
+  const auto r = run_case(tiny());
+  ASSERT_EQ(r.cli.code, 0) << r.cli.err;
+  auto s = erosim::core::Json::parse(slurp(r.out / "summary.json"));
+  EXPECT_GT(s["sample_grains"].as_double(), 10);
+  const double n = s["sample_porosity"].as_double();
+  EXPECT_GT(n, 0.25);  // a random packing of spheres: 0.36-0.48 in bulk, looser at walls
+  EXPECT_LT(n, 0.7);
+  ASSERT_EQ(s["runs"].as_array().size(), 2u);
+  for (auto run : s["runs"].as_array()) {
+    // the Moody stress of the EFA channel with eps = D50/2 is positive and rises with v
+    EXPECT_GT(run["shear_stress_moody_pa"].as_double(), 0);
+    EXPECT_GE(run["resolution_mm_per_hr"].as_double(), 0);
+  }
+  auto runs = s["runs"].as_array();
+  EXPECT_LT(runs[0]["shear_stress_moody_pa"].as_double(), runs[1]["shear_stress_moody_pa"].as_double());
+  for (const char* f : {"numerical_efa.csv", "erosion_function.csv", "erosion_history_v01.csv",
+                        "erosion_history_v02.csv", "sample_checkpoint.bin", "vtk/particles_v01.vtp",
+                        "vtk/fluid_v02.vtu"})
+    EXPECT_TRUE(fs::exists(r.out / f)) << f;
+  // every velocity is reported, resolved or below the resolution (never a bare zero)
+  const std::string table = slurp(r.out / "numerical_efa.csv");
+  EXPECT_NE(table.find("status"), std::string::npos);
+  EXPECT_TRUE(table.find("measured") != std::string::npos || table.find("below_resolution") != std::string::npos);
+}
+
+TEST(NumericalEfaCase, ASecondRunStartsFromTheFirstRunsSample) {
+  const auto first = run_case(tiny("", "", ""));
+  ASSERT_EQ(first.cli.code, 0) << first.cli.err;
+  // (outside the test folder: the second run_case empties it)
+  const fs::path ck = erosim::test::process_scratch_dir("erosim_nefa_sample", true) / "sample.bin";
+  fs::copy_file(first.out / "sample_checkpoint.bin", ck, fs::copy_options::overwrite_existing);
+  const auto again = run_case(tiny("sample_checkpoint = " + std::string("\"") + ck.string() + "\"\n"));
+  ASSERT_EQ(again.cli.code, 0) << again.cli.err;
+  auto a = erosim::core::Json::parse(slurp(first.out / "summary.json"));
+  auto b = erosim::core::Json::parse(slurp(again.out / "summary.json"));
+  EXPECT_EQ(a["sample_grains"].as_double(), b["sample_grains"].as_double());
+  EXPECT_EQ(a["sample_porosity"].as_double(), b["sample_porosity"].as_double());
+}
+
+TEST(NumericalEfaCase, BadInputNamesTheKey) {
+  struct Bad {
+    std::string body, key, expected;
+  };
+  const std::vector<Bad> bad{
+      {tiny("", "", "").replace(tiny().find("[0.5, 1.0]"), 10, "[1.0, 0.5]"), "numerical_efa.velocities_m_per_s",
+       "increasing"},
+      {tiny("", "").replace(tiny().find("diameter_m = 0.005"), 18, "diameter_m = 0.015"), "sample.diameter_m",
+       "smaller than the recess"},
+      {tiny("", "").replace(tiny().find("diameter_m = 0.005"), 18, "diameter_m = -0.005"), "sample.diameter_m",
+       "> 0"},
+      {tiny("", "", "[void_fraction]\nmodel = \"divided\"\n").replace(tiny().find("cell_mm = 10"), 12, "cell_mm = 3"),
+       "void_fraction", "smoothed"},
+      {tiny().replace(tiny().find("rolling_friction = 0.1"), 22, "cohesion_work_j_per_m2 = -1"),
+       "cohesion_work_j_per_m2", ">= 0"},
+  };
+  for (const auto& b : bad) {
+    const auto r = run_case(b.body);
+    EXPECT_EQ(r.cli.code, 2) << b.key << "\n" << r.cli.err;
+    EXPECT_NE(r.cli.err.find(b.key), std::string::npos) << r.cli.err;
+    EXPECT_NE(r.cli.err.find(b.expected), std::string::npos) << r.cli.err;
+    EXPECT_FALSE(fs::exists(r.out / "summary.json"));
+  }
+}
