@@ -4,6 +4,7 @@
 // [erosion_function] table, and the bad input of the issue (exit 2 with the key named).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -75,14 +76,15 @@ TEST(NumericalEfaCase, WritesTheErosionFunctionAndEveryRunsHistory) {
   }
   auto runs = s["runs"].as_array();
   EXPECT_LT(runs[0]["shear_stress_moody_pa"].as_double(), runs[1]["shear_stress_moody_pa"].as_double());
-  for (const char* f : {"numerical_efa.csv", "erosion_function.csv", "erosion_history_v01.csv",
-                        "erosion_history_v02.csv", "sample_checkpoint.bin", "vtk/particles_v01.vtp",
-                        "vtk/fluid_v02.vtu"})
+  for (const char* f :
+       {"numerical_efa.csv", "erosion_function.csv", "erosion_history_v01.csv", "erosion_history_v02.csv",
+        "sample_checkpoint.bin", "vtk/particles_v01.vtp", "vtk/fluid_v02.vtu"})
     EXPECT_TRUE(fs::exists(r.out / f)) << f;
   // every velocity is reported, resolved or below the resolution (never a bare zero)
   const std::string table = slurp(r.out / "numerical_efa.csv");
   EXPECT_NE(table.find("status"), std::string::npos);
-  EXPECT_TRUE(table.find("measured") != std::string::npos || table.find("below_resolution") != std::string::npos);
+  EXPECT_TRUE(table.find("measured") != std::string::npos ||
+              table.find("below_resolution") != std::string::npos);
 }
 
 TEST(NumericalEfaCase, ASecondRunStartsFromTheFirstRunsSample) {
@@ -104,13 +106,14 @@ TEST(NumericalEfaCase, BadInputNamesTheKey) {
     std::string body, key, expected;
   };
   const std::vector<Bad> bad{
-      {tiny("", "", "").replace(tiny().find("[0.5, 1.0]"), 10, "[1.0, 0.5]"), "numerical_efa.velocities_m_per_s",
-       "increasing"},
+      {tiny("", "", "").replace(tiny().find("[0.5, 1.0]"), 10, "[1.0, 0.5]"),
+       "numerical_efa.velocities_m_per_s", "increasing"},
       {tiny("", "").replace(tiny().find("diameter_m = 0.005"), 18, "diameter_m = 0.015"), "sample.diameter_m",
        "smaller than the recess"},
-      {tiny("", "").replace(tiny().find("diameter_m = 0.005"), 18, "diameter_m = -0.005"), "sample.diameter_m",
-       "> 0"},
-      {tiny("", "", "[void_fraction]\nmodel = \"divided\"\n").replace(tiny().find("cell_mm = 10"), 12, "cell_mm = 3"),
+      {tiny("", "").replace(tiny().find("diameter_m = 0.005"), 18, "diameter_m = -0.005"),
+       "sample.diameter_m", "> 0"},
+      {tiny("", "", "[void_fraction]\nmodel = \"divided\"\n")
+           .replace(tiny().find("cell_mm = 10"), 12, "cell_mm = 3"),
        "void_fraction", "smoothed"},
       {tiny().replace(tiny().find("rolling_friction = 0.1"), 22, "cohesion_work_j_per_m2 = -1"),
        "cohesion_work_j_per_m2", ">= 0"},
@@ -122,4 +125,32 @@ TEST(NumericalEfaCase, BadInputNamesTheKey) {
     EXPECT_NE(r.cli.err.find(b.expected), std::string::npos) << r.cli.err;
     EXPECT_FALSE(fs::exists(r.out / "summary.json"));
   }
+}
+
+// The pipeline (SPEC §9): the output folder of a finished numerical EFA is an [erosion_function]
+// model = "table" of any case; an unfinished one (no summary.json) is refused by name.
+TEST(NumericalEfaCase, ItsOutputFolderIsAnErosionFunctionTable) {
+  const fs::path dir = test_scratch_dir("erosim_numerical_efa_pipeline");
+  const fs::path efa = dir / "sand-efa";
+  fs::create_directories(efa);
+  // the EF the case writes: tau (Pa) against rate (mm/hr), non-decreasing
+  write_file(efa / "erosion_function.csv", "shear_stress_pa,rate_mm_per_hr\n2,0\n4,10\n8,100\n");
+  const auto ef_case = [&](const fs::path& folder) {
+    return write_file(dir / "ef.toml",
+                      "[case]\ntype = \"erosion_function\"\n[erosion_function]\nmodel = \"table\"\n"
+                      "numerical_efa = \"" +
+                          folder.string() + "\"\n[evaluate]\nshear_stress_pa = [6]\n");
+  };
+  auto r = run_erosim("run " + q(ef_case(efa)) + " -o " + q(dir / "out"));
+  EXPECT_EQ(r.code, 2) << r.err;  // no summary.json yet: not a finished run
+  EXPECT_NE(r.err.find("erosion_function.numerical_efa"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("finished numerical_efa"), std::string::npos) << r.err;
+  write_file(efa / "summary.json", "{}\n");
+  r = run_erosim("run " + q(ef_case(efa)) + " -o " + q(dir / "out"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto s = erosim::core::Json::parse(slurp(dir / "out" / "summary.json"));
+  // log-log interpolation between (4, 10) and (8, 100) at 6 Pa: 10 (6/4)^(log 10 / log 2)
+  const auto* rate = s.find("rates_mm_per_hr");
+  ASSERT_TRUE(rate) << slurp(dir / "out" / "summary.json");
+  EXPECT_NEAR(rate->as_array()[0].as_double(), 10 * std::pow(1.5, std::log(10.0) / std::log(2.0)), 1e-6);
 }

@@ -134,6 +134,10 @@ class NumericalEfaCase final : public CaseType {
     target_porosity_ = s.get_in_range_or("target_porosity", 0.2, 0.7, 0.4);
     overfill_ = s.get_in_range_or("overfill", 1.0, 3.0, 1.3);
     settle_time_ = s.get_positive_or("settle_time_s", 0.5);
+    // the friction while the grains are poured and settle (the pack case's deposition_friction): a
+    // lower one packs denser (dissertation §5.1.5, the dry density); the materials' own friction
+    // is restored before the strike-off
+    if (s.has("deposition_friction")) deposition_friction_ = s.get_non_negative("deposition_friction");
     const Vec3 size = bed_.hi - bed_.lo;
     const double dmax = grains_.max_diameter();
     if (dmax > size.z || dmax > size.x)
@@ -248,7 +252,18 @@ class NumericalEfaCase final : public CaseType {
     dem::SettleCriteria sc;
     sc.max_time = settle_time_;
     sc.min_time = std::min(0.1, settle_time_);
+    if (deposition_friction_) {
+      dem::MaterialTable dep;
+      for (int m = 0; m < materials_.size(); ++m) {
+        dem::Material x = materials_[m];
+        x.friction = *deposition_friction_;
+        dep.add(x);
+      }
+      dep.finalize();
+      sim->set_materials(dep);
+    }
     dem::settle(*sim, sc);
+    if (deposition_friction_) sim->set_materials(materials_);
     // strike off: the grains whose centre is above the floor go (the EFA pushes the sample flush)
     auto& p = sim->particles();
     std::vector<char> keep(p.size());
@@ -557,6 +572,7 @@ class NumericalEfaCase final : public CaseType {
   double run_time_ = 0, startup_ = 0, dem_dt_ = 0, output_interval_ = 0;
   double target_porosity_ = 0.4, overfill_ = 1.3, settle_time_ = 0.5, water_viscosity_ = 1e-3;
   double porosity_ = 0;
+  std::optional<double> deposition_friction_;
   std::size_t sample_grains_ = 0;
   std::optional<std::filesystem::path> checkpoint_in_, measured_file_;
   bool write_vtk_ = true;
@@ -582,6 +598,8 @@ void register_numerical_efa_case(CaseRegistry& r) {
       {"sample.target_porosity", "-", "0.4", "[0.2, 0.7]", "porosity the poured count aims at"},
       {"sample.overfill", "-", "1.3", "[1, 3]", "grains poured over the target, struck off"},
       {"sample.material", "-", "first", "a [[material]]", "material of the grains"},
+      {"sample.deposition_friction", "-", "the material's", ">= 0", "friction while poured (lower: denser)"},
+      {"sample.settle_time_s", "s", "0.5", "> 0", "settling after pouring and after the strike-off"},
       {"erosion.lift_diameters", "-", "1", "> 0", "eroded: centre above the surface by this many D"},
       {"erosion.downstream_diameters", "-", "1", "> 0", "eroded: beyond the sample's edge by this many D"},
       {"fluid.turbulence", "-", "\"laminar\"", "a turbulence model", "k_epsilon is the dissertation's"}};

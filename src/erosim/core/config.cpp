@@ -416,6 +416,19 @@ std::filesystem::path Section::get_file(std::string_view key) const {
   if (toml::table* t = navigate(impl_->resolved, parts_, true)) t->insert_or_assign(key, p.string());
   return p;
 }
+std::filesystem::path Section::get_directory(std::string_view key) const {
+  std::filesystem::path p = get_string(key);
+  if (p.is_relative()) p = impl_->base_dir / p;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(p, ec))
+    throw error(key,
+                "'" + get_string(key) + "' (looked for the folder " + p.string() + ", which does not exist)",
+                "a folder; relative paths are taken from the case file's directory");
+  if (auto abs = std::filesystem::absolute(p, ec); !ec) p = abs.lexically_normal();
+  if (toml::table* t = navigate(impl_->resolved, parts_, true)) t->insert_or_assign(key, p.string());
+  return p;
+}
+
 std::optional<std::filesystem::path> Section::maybe_file(std::string_view key) const {
   if (!has(key)) return std::nullopt;
   return get_file(key);

@@ -87,6 +87,8 @@ class Section {
   /// A file path, resolved relative to the directory of the case file; the file must exist.
   std::filesystem::path get_file(std::string_view key) const;
   std::optional<std::filesystem::path> maybe_file(std::string_view key) const;
+  /// A folder (relative to the case file's directory), absolute in the resolved case.
+  std::filesystem::path get_directory(std::string_view key) const;
 
   /// Sub-tables.
   Section section(std::string_view key) const;  ///< required

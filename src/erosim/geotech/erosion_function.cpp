@@ -292,8 +292,22 @@ std::unique_ptr<ErosionFunction> make_power_law(const core::Section& s) {
   return std::make_unique<PowerLawErosionFunction>(tau_c, alpha, factor);
 }
 
+/// The table's CSV: `file`, or the erosion_function.csv of a finished `numerical_efa` output
+/// folder (the pipeline grain sample -> EF -> scour, SPEC §9).
+std::filesystem::path table_file(const core::Section& s) {
+  if (!s.has("numerical_efa")) return s.get_file("file");
+  if (s.has("file")) throw s.error("file", "both file and numerical_efa", "one of them");
+  const auto dir = s.get_directory("numerical_efa");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(dir / "summary.json", ec) ||
+      !std::filesystem::is_regular_file(dir / "erosion_function.csv", ec))
+    throw s.error("numerical_efa", dir.string() + " (no summary.json and erosion_function.csv in it)",
+                  "the output folder of a finished numerical_efa run");
+  return dir / "erosion_function.csv";
+}
+
 std::unique_ptr<ErosionFunction> make_table(const core::Section& s) {
-  const std::filesystem::path file = s.get_file("file");
+  const std::filesystem::path file = table_file(s);
   const core::CsvTable t = core::CsvTable::read(file);
   ErosionBasis basis;
   if (s.has("basis")) {
@@ -372,6 +386,8 @@ ErosionFunctionRegistry build_forms() {
               "last log-log slope beyond the last point (warns once)",
        .params = {{"file", "-", "", "CSV",
                    "columns shear_stress_pa,rate_mm_per_hr (or velocity_m_per_s,rate_mm_per_hr)"},
+                  {"numerical_efa", "-", "", "folder",
+                   "instead of file: a finished numerical_efa output folder"},
                   {"basis", "-", "from the columns", "shear_stress|velocity", "which column is the abscissa"},
                   {"critical_shear_stress_pa", "Pa", "first point with rate > 0", ">= 0", "onset of erosion"},
                   {"critical_velocity_m_per_s", "m/s", "first point with rate > 0", ">= 0",
