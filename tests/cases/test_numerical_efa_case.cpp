@@ -55,7 +55,9 @@ CaseRun run_case(const std::string& body, const std::string& args = {}) {
   const fs::path dir = test_scratch_dir("erosim_numerical_efa");
   const fs::path file = write_file(dir / "case.toml", body);
   const fs::path out = dir / "out";
-  return {run_erosim("run " + q(file) + " -o " + q(out) + " --threads 1 --no-plots " + args), dir, out};
+  return {
+      run_erosim("run " + q(file) + " -o " + q(out) + " --no-plots " + (args.empty() ? "--threads 1" : args)),
+      dir, out};
 }
 
 }  // namespace
@@ -153,4 +155,24 @@ TEST(NumericalEfaCase, ItsOutputFolderIsAnErosionFunctionTable) {
   const auto* rate = s.find("rates_mm_per_hr");
   ASSERT_TRUE(rate) << slurp(dir / "out" / "summary.json");
   EXPECT_NEAR(rate->as_array()[0].as_double(), 10 * std::pow(1.5, std::log(10.0) / std::log(2.0)), 1e-6);
+}
+
+// The velocities as child processes (jobs = 2) give the runs one process gives (each run is one
+// thread either way, from the same sample checkpoint).
+TEST(NumericalEfaCase, VelocitiesInChildProcessesMatchTheSerialRuns) {
+  const auto serial = run_case(tiny("jobs = 1\n"));
+  ASSERT_EQ(serial.cli.code, 0) << serial.cli.err;
+  const fs::path ref = erosim::test::process_scratch_dir("erosim_nefa_serial", true) / "summary.json";
+  fs::copy_file(serial.out / "summary.json", ref, fs::copy_options::overwrite_existing);
+  const auto parallel = run_case(tiny("jobs = 2\n"), "--threads 2");
+  ASSERT_EQ(parallel.cli.code, 0) << parallel.cli.err;
+  EXPECT_TRUE(fs::exists(parallel.out / "velocities" / "v02" / "summary.json"));
+  auto a = erosim::core::Json::parse(slurp(ref));
+  auto b = erosim::core::Json::parse(slurp(parallel.out / "summary.json"));
+  auto ra = a["runs"].as_array(), rb = b["runs"].as_array();
+  ASSERT_EQ(ra.size(), rb.size());
+  for (std::size_t k = 0; k < ra.size(); ++k)
+    for (const char* key :
+         {"shear_stress_bed_pa", "shear_stress_grain_pa", "rate_mm_per_hr", "eroded_grains"})
+      EXPECT_EQ(ra[k][key].as_double(), rb[k][key].as_double()) << key << " of run " << k;
 }

@@ -20,6 +20,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -27,6 +28,7 @@
 #include <numbers>
 #include <optional>
 #include <span>
+#include <thread>
 
 #include "erosim/cases/case_type.hpp"
 #include "erosim/cases/case_util.hpp"
@@ -170,14 +172,30 @@ class NumericalEfaCase final : public CaseType {
     const core::Section o = root.section_or_empty("output");
     write_vtk_ = o.get_bool_or("vtk", true);
     threads_ = static_cast<int>(o.get_int_in_range_or("threads", 0, 4096, 0));
-    if (auto m = root.section_or_empty("measured").maybe_file("file")) measured_file_ = *m;
+    // velocities at once, as child processes (0: one per thread of the run)
+    jobs_ = static_cast<int>(c.get_int_in_range_or("jobs", 0, 1024, 0));
+    const core::Section ms = root.section_or_empty("measured");
+    if (auto m = ms.maybe_file("file")) {
+      measured_file_ = *m;
+      measured_ = core::CsvTable::read(*m);
+      measured_->column("rate_mm_per_hr");  // required (an InputError naming the file otherwise)
+      if (!measured_->has_column("velocity_m_per_s") && !measured_->has_column("shear_stress_pa"))
+        throw ms.error("file", core::join(measured_->columns()) + " in " + m->string(),
+                       "rate_mm_per_hr with velocity_m_per_s and/or shear_stress_pa");
+    }
   }
 
   core::Json run(RunContext& ctx) override {
-    omp_set_num_threads(threads_ > 0 ? threads_ : std::max(1, ctx.threads));
+    const int threads = threads_ > 0 ? threads_ : std::max(1, ctx.threads);
+    omp_set_num_threads(threads);
     const core::Stopwatch clock;
     const std::string sample = prepare_sample(ctx);
     std::vector<VelocityResult> results;
+    const int jobs = std::min<int>(jobs_ > 0 ? jobs_ : threads, static_cast<int>(velocities_.size()));
+    if (jobs > 1 && ctx.out) {
+      results = run_in_processes(ctx, jobs, std::max(1, threads / jobs));
+      return report(ctx, results, clock.seconds());
+    }
     for (std::size_t k = 0; k < velocities_.size(); ++k) {
       results.push_back(run_velocity(ctx, sample, k));
       core::log_info(
@@ -189,6 +207,87 @@ class NumericalEfaCase final : public CaseType {
   }
 
  private:
+  /// The velocities as child processes, `jobs` at a time (`erosim run` of this run's resolved case
+  /// for one velocity, from the sample checkpoint, into OUT/velocities/vNN with the normal output
+  /// contract), each with `threads` threads; their results read back from their summary.json and
+  /// erosion history.
+  std::vector<VelocityResult> run_in_processes(RunContext& ctx, int jobs, int threads) {
+    namespace fs = std::filesystem;
+    const fs::path exe = fs::read_symlink("/proc/self/exe");
+    const fs::path out = ctx.out->dir(), root = out / "velocities";
+    fs::create_directories(root);
+    std::vector<VelocityResult> results(velocities_.size());
+    std::vector<int> codes(velocities_.size(), -1);
+    std::atomic<std::size_t> next{0};
+    core::log_info("numerical_efa: {} velocities, {} at a time as child processes of {} threads",
+                   velocities_.size(), jobs, threads);
+    auto worker = [&] {
+      for (std::size_t k = next++; k < velocities_.size(); k = next++) {
+        const fs::path dir = root / fmt::format("v{:02d}", k + 1);
+        const std::vector<std::string> argv{
+            exe.string(),
+            "run",
+            (out / "case.resolved.toml").string(),
+            "-o",
+            dir.string(),
+            "--threads",
+            std::to_string(threads),
+            "--no-plots",
+            "--set",
+            fmt::format("numerical_efa.velocities_m_per_s=[{}]", velocities_[k]),
+            "--set",
+            "numerical_efa.sample_checkpoint=\"" + (out / "sample_checkpoint.bin").string() + "\"",
+            "--set",
+            "numerical_efa.jobs=1",
+            "--set",
+            "output.vtk=" + std::string(write_vtk_ ? "true" : "false")};
+        fs::create_directories(dir);
+        codes[k] = core::run_program(argv, {}, dir / "stdout.txt", dir / "stderr.txt");
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+    for (std::size_t k = 0; k < velocities_.size(); ++k) {
+      const fs::path dir = root / fmt::format("v{:02d}", k + 1);
+      if (codes[k] != 0)
+        throw core::NumericalError(
+            fmt::format("numerical_efa: the run at v = {} m/s failed (exit {}); see {}", velocities_[k],
+                        codes[k], (dir / "log.txt").string()));
+      results[k] = read_child(dir, velocities_[k]);
+      ctx.out->record(dir / "summary.json");
+      core::log_info("numerical_efa: v = {:.3g} m/s: {} ({} grains), tau Moody {:.3g} Pa, bed {:.3g} Pa",
+                     results[k].velocity, rate_text(results[k].rate), results[k].eroded_grains,
+                     results[k].tau_moody, results[k].tau_bed);
+    }
+    return results;
+  }
+
+  /// A child run's result: its summary's one run and its erosion history.
+  VelocityResult read_child(const std::filesystem::path& dir, double velocity) const {
+    auto s = core::Json::parse(read_file_bytes(dir / "summary.json"));
+    auto run = s["runs"].as_array().at(0);
+    VelocityResult r;
+    r.velocity = velocity;
+    r.tau_moody = run["shear_stress_moody_pa"].as_double();
+    r.tau_bed = run["shear_stress_bed_pa"].as_double();
+    r.tau_grain = run["shear_stress_grain_pa"].as_double();
+    r.rate.rate_mm_per_hr = run["rate_mm_per_hr"].as_double();
+    r.rate.uncertainty_mm_per_hr = run["rate_uncertainty_mm_per_hr"].as_double();
+    r.rate.resolution_mm_per_hr = run["resolution_mm_per_hr"].as_double();
+    r.rate.below_resolution = run["below_resolution"].as_bool();
+    r.rate.upper_bound_mm_per_hr = r.rate.below_resolution ? r.rate.uncertainty_mm_per_hr : 0.0;
+    r.eroded_grains = static_cast<std::size_t>(run["eroded_grains"].as_double());
+    r.eroded_mass = run["eroded_mass_kg"].as_double();
+    r.wall_time = run["wall_time_s"].as_double();
+    const auto t = core::CsvTable::read(dir / "erosion_history_v01.csv");
+    const double bulk = (1 - porosity_) * bed_.area();
+    for (std::size_t i = 0; i < t.rows(); ++i)
+      r.history.push_back({t.column("time_s")[i], static_cast<std::size_t>(t.column("eroded_grains")[i]),
+                           1e-3 * t.column("eroded_depth_mm")[i] * bulk});
+    return r;
+  }
+
   double mean_grain_volume() const {
     if (!grains_.gsd) return std::numbers::pi / 6 * std::pow(grains_.diameter, 3);
     GrainSpec probe = grains_;
@@ -545,6 +644,19 @@ class NumericalEfaCase final : public CaseType {
       }
       if (!pts.x.empty()) p.series.push_back(std::move(pts));
       if (!bounds.x.empty()) p.series.push_back(std::move(bounds));
+      // a measured EF ([measured] file: rate_mm_per_hr with velocity_m_per_s and/or shear_stress_pa)
+      const std::string col = by_v ? "velocity_m_per_s" : "shear_stress_pa";
+      if (measured_ && measured_->has_column(col)) {
+        core::PlotSeries m{.title = "measured (" + measured_file_->filename().string() + ")",
+                           .style = "linespoints",
+                           .options = "pt 5 ps 1.2 lw 1.5 lc rgb '#b2182b'"};
+        for (std::size_t i = 0; i < measured_->rows(); ++i)
+          if (measured_->column("rate_mm_per_hr")[i] > 0 && measured_->column(col)[i] > 0) {
+            m.x.push_back(measured_->column(col)[i]);
+            m.y.push_back(measured_->column("rate_mm_per_hr")[i]);
+          }
+        p.series.push_back(std::move(m));
+      }
       save_plot(ctx, p, by_v ? "erosion_function_velocity" : "erosion_function_shear");
     }
     core::PlotSpec h;
@@ -575,8 +687,9 @@ class NumericalEfaCase final : public CaseType {
   std::optional<double> deposition_friction_;
   std::size_t sample_grains_ = 0;
   std::optional<std::filesystem::path> checkpoint_in_, measured_file_;
+  std::optional<core::CsvTable> measured_;
   bool write_vtk_ = true;
-  int threads_ = 0;
+  int threads_ = 0, jobs_ = 0;
 };
 
 }  // namespace
@@ -592,6 +705,8 @@ void register_numerical_efa_case(CaseRegistry& r) {
       {"numerical_efa.dem_time_step_s", "s", "", "divides the fluid step", "DEM step"},
       {"numerical_efa.output_interval_s", "s", "min(0.05, run_time / 20)", "> 0", "eroded-mass sampling"},
       {"numerical_efa.sample_checkpoint", "-", "none", "file", "reuse the sample of an earlier run"},
+      {"numerical_efa.jobs", "-", "0 (the run's threads)", "0..1024",
+       "velocities at once, as child processes"},
       {"sample.diameter_m", "m", "", "> 0, < recess depth", "one grain size (or sample.gsd)"},
       {"sample.gsd", "-", "", "CSV", "size_mm,percent_passing, sampled by mass"},
       {"sample.count", "-", "from target_porosity", ">= 1", "grains poured"},
@@ -600,6 +715,7 @@ void register_numerical_efa_case(CaseRegistry& r) {
       {"sample.material", "-", "first", "a [[material]]", "material of the grains"},
       {"sample.deposition_friction", "-", "the material's", ">= 0", "friction while poured (lower: denser)"},
       {"sample.settle_time_s", "s", "0.5", "> 0", "settling after pouring and after the strike-off"},
+      {"measured.file", "-", "none", "CSV", "a measured EF to overlay (rate_mm_per_hr with v and/or tau)"},
       {"erosion.lift_diameters", "-", "1", "> 0", "eroded: centre above the surface by this many D"},
       {"erosion.downstream_diameters", "-", "1", "> 0", "eroded: beyond the sample's edge by this many D"},
       {"fluid.turbulence", "-", "\"laminar\"", "a turbulence model", "k_epsilon is the dissertation's"}};

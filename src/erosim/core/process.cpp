@@ -35,7 +35,9 @@ std::optional<fs::path> find_on_path(std::string_view name) {
 int run_program(const std::vector<std::string>& argv, const fs::path& cwd, const fs::path& out,
                 const fs::path& err) {
   if (argv.empty()) return -1;
-  const auto exe = find_on_path(argv[0]);
+  // a name with a slash is a path (as execvp takes it); a bare name is looked up on PATH
+  const auto exe =
+      argv[0].find('/') != std::string::npos ? std::optional<fs::path>(argv[0]) : find_on_path(argv[0]);
   if (!exe) return -1;
   // Everything the child needs is prepared before fork: after it only async-signal-safe calls.
   std::vector<std::string> args = argv;

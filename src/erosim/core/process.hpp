@@ -13,7 +13,7 @@ namespace erosim::core {
 /// The program `name` on PATH (an executable regular file), or nothing.
 std::optional<std::filesystem::path> find_on_path(std::string_view name);
 
-/// Run argv[0] (looked up on PATH) with argv[1..] in the working directory `cwd` (empty: this
+/// Run argv[0] (a path when it has a slash, else looked up on PATH) with argv[1..] in the working directory `cwd` (empty: this
 /// one), its standard output and error into the files `out` and `err` (empty: discarded), standard
 /// input from /dev/null. Returns its exit code; -1 when it could not be started or was killed.
 int run_program(const std::vector<std::string>& argv, const std::filesystem::path& cwd = {},
