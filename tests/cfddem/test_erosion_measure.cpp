@@ -1,12 +1,12 @@
 // The numerical EFA's erosion measurement (cfddem/erosion_measure.hpp): the eroded-grain rule, the
 // rate fit with its resolution and Poisson uncertainty, and the clipped box porosity, against
 // hand-worked values.
-#include "erosim/cfddem/erosion_measure.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+
+#include "erosim/cfddem/erosion_measure.hpp"
 
 using erosim::cfddem::box_porosity;
 using erosim::cfddem::ErodedLedger;
@@ -120,4 +120,34 @@ TEST(BoxPorosity, SpheresCutByTheTopFaceCountOnlyTheirPartInside) {
   p.x[0].z = 0.001;
   const double h = 0.001;
   EXPECT_NEAR(box_porosity(p, {0, 0, -0.01}, {0.01, 0.01, 0}), 1 - pi * h * h * (3 * r - h) / 3 / box, 1e-12);
+}
+
+TEST(DepartureTracker, KeepsTheTrackBeforeAndAfterTheFirstDepartures) {
+  using erosim::cfddem::DepartureTracker;
+  Particles p;
+  p.add({0, 0, 0}, 0.001, 2650, 0);
+  p.add({0.01, 0, 0}, 0.001, 2650, 0);
+  p.add({0.02, 0, 0}, 0.001, 2650, 0);  // not watched
+  DepartureTracker tr({0, 1}, 1, 0.1, 3, 2);
+  const std::vector<Vec3> drag(3, Vec3{1e-4, 0, 0}), force(3, Vec3{2e-4, 0, 5e-5});
+  for (int s = 0; s < 10; ++s) {
+    const double t = 0.001 * s;
+    // grain 0 starts at 0.2 m/s at step 5, grain 2 (not watched) always fast, grain 1 at step 6
+    p.v[0].x = s >= 5 ? 0.2 : 0.0;
+    p.v[1].x = s >= 6 ? 0.2 : 0.0;
+    p.v[2].x = 1.0;
+    for (auto& x : p.x) x.x += 1e-4;
+    tr.step(t, p, drag, force);
+  }
+  ASSERT_EQ(tr.tracks().size(), 1u);  // at most one track asked for: grain 1 is not kept
+  const auto& k = tr.tracks()[0];
+  EXPECT_EQ(k.id, 0);
+  EXPECT_NEAR(k.departure_time, 0.005, 1e-12);
+  EXPECT_EQ(k.drag_at_departure.x, 1e-4);
+  EXPECT_EQ(k.force_at_departure.z, 5e-5);
+  // 3 positions up to and including the departure step, then 2 after it
+  ASSERT_EQ(k.t.size(), 5u);
+  EXPECT_NEAR(k.t.front(), 0.003, 1e-12);
+  EXPECT_NEAR(k.t.back(), 0.007, 1e-12);
+  for (std::size_t j = 1; j < k.t.size(); ++j) EXPECT_GT(k.x[j], k.x[j - 1]);
 }

@@ -73,6 +73,7 @@ struct VelocityResult {
   std::size_t eroded_grains = 0;
   double eroded_mass = 0;  // kg
   std::vector<cfddem::ErosionSample> history;
+  std::vector<cfddem::DepartureTracker::Track> departures;  // incipient motion (§4.3)
   double wall_time = 0;
 };
 
@@ -439,6 +440,13 @@ class NumericalEfaCase final : public CaseType {
     cfddem::ErodedLedger ledger(sim->particles(), bed_.lo,
                                 {bed_.hi.x, bed_.hi.y, bed_.hi.z + grains_.max_diameter()}, bed_.hi.z, rule_);
 
+    // the surface grains watched for the first departures (§4.3.1: v_x above 0.1 m/s)
+    std::vector<std::int64_t> surface;
+    for (std::size_t i = 0; i < sim->particles().size(); ++i)
+      if (ledger.in_sample(sim->particles().id[i]) && sim->particles().x[i].z > bed_.hi.z - grains_.d50())
+        surface.push_back(sim->particles().id[i]);
+    const int before = static_cast<int>(std::lround(0.05 / settings_.fluid_time_step));
+    cfddem::DepartureTracker tracker(surface, 5, 0.1, before, 3 * before);
     const std::string tag = fmt::format("v{:02d}", k + 1);
     std::unique_ptr<core::CsvWriter> history;
     if (ctx.out)
@@ -469,6 +477,8 @@ class NumericalEfaCase final : public CaseType {
     for (std::int64_t s = 1; s <= n_steps; ++s) {
       solver.step();
       const double t = static_cast<double>(s) * dtf;
+      tracker.step(t, sim->particles(), solver.particle_fluid_forces(true),
+                   solver.particle_fluid_forces(false));
       if (t >= next_output - 0.5 * dtf || s == n_steps) {
         sample_now(t);
         next_output += output_interval_;
@@ -489,9 +499,16 @@ class NumericalEfaCase final : public CaseType {
     ch.water_density_kg_per_m3 = rho;
     ch.water_viscosity_pa_s = water_viscosity_;
     r.tau_moody = geotech::efa_shear_stress_pa(r.velocity, ch);
+    r.departures = tracker.tracks();
     if (ctx.out) {
       history->close();
       ctx.out->record(ctx.out->path(fmt::format("erosion_history_{}.csv", tag)));
+      // the tracks in the CSV `erosim track` reads (t_s, x_m downstream, y_m up)
+      for (const auto& tr : r.departures)
+        write_csv(*ctx.out, fmt::format("track_{}_grain{}.csv", tag, tr.id), {"t_s", "x_m", "y_m"},
+                  [&](core::CsvWriter& w) {
+                    for (std::size_t j = 0; j < tr.t.size(); ++j) w.row({tr.t[j], tr.x[j], tr.z[j]});
+                  });
       if (write_vtk_) write_vtk(ctx, *sim, flow, solver, tag);
     }
     r.wall_time = clock.seconds();
@@ -586,6 +603,7 @@ class NumericalEfaCase final : public CaseType {
       j["below_resolution"] = r.rate.below_resolution;
       j["eroded_grains"] = r.eroded_grains;
       j["eroded_mass_kg"] = r.eroded_mass;
+      j["departures"] = r.departures.size();
       j["wall_time_s"] = r.wall_time;
       table.push_back(j);
     }
@@ -606,6 +624,21 @@ class NumericalEfaCase final : public CaseType {
                               r.rate.below_resolution ? "below_resolution" : "measured",
                               std::to_string(r.eroded_grains), core::format_number(r.eroded_mass),
                               core::format_number(r.wall_time)});
+              });
+    // Incipient motion (Fig. 4-33): the fluid forces on the first departing grains at departure,
+    // normalised F / (rho v^2 D50^2)
+    write_csv(*ctx.out, "incipient_motion.csv",
+              {"velocity_m_per_s", "grain_id", "departure_time_s", "diameter_m", "drag_x_n", "lift_z_n",
+               "drag_normalised", "lift_normalised"},
+              [&](core::CsvWriter& w) {
+                const double rho = settings_.fluid.density, d50 = grains_.d50();
+                for (const auto& r : rs)
+                  for (const auto& tr : r.departures) {
+                    const double scale = rho * r.velocity * r.velocity * d50 * d50;
+                    w.row({r.velocity, static_cast<double>(tr.id), tr.departure_time, tr.diameter,
+                           tr.drag_at_departure.x, tr.force_at_departure.z, tr.drag_at_departure.x / scale,
+                           tr.force_at_departure.z / scale});
+                  }
               });
     // The EF as the scour case's [erosion_function] model = "table": the resolved points, rates
     // made non-decreasing (a table EF must be; a dip is counting noise within the uncertainty).

@@ -111,6 +111,62 @@ ErosionRate fit_erosion_rate(const std::vector<ErosionSample>& history, double t
   return r;
 }
 
+DepartureTracker::DepartureTracker(std::vector<std::int64_t> ids, std::size_t max_tracks,
+                                   double departure_speed, int before, int after)
+    : ids_(std::move(ids)),
+      before_(std::max(1, before)),
+      after_(after),
+      max_tracks_(max_tracks),
+      speed_(departure_speed) {
+  std::int64_t max_id = -1;
+  for (auto id : ids_) max_id = std::max(max_id, id);
+  slot_.assign(static_cast<std::size_t>(max_id + 1), -1);
+  for (std::size_t k = 0; k < ids_.size(); ++k)
+    slot_[static_cast<std::size_t>(ids_[k])] = static_cast<std::int64_t>(k);
+  const std::size_t n = ids_.size() * static_cast<std::size_t>(before_);
+  ring_t_.assign(n, 0.0), ring_x_.assign(n, 0.0), ring_z_.assign(n, 0.0);
+  fill_.assign(ids_.size(), 0);
+  remaining_.assign(ids_.size(), -1);
+  track_of_.assign(ids_.size(), 0);
+}
+
+void DepartureTracker::step(double t, const dem::Particles& p, const std::vector<dem::Vec3>& drag,
+                            const std::vector<dem::Vec3>& force) {
+  const auto b = static_cast<std::size_t>(before_);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto id = p.id[i];
+    if (id < 0 || static_cast<std::size_t>(id) >= slot_.size() || slot_[static_cast<std::size_t>(id)] < 0)
+      continue;
+    const auto k = static_cast<std::size_t>(slot_[static_cast<std::size_t>(id)]);
+    if (remaining_[k] > 0) {  // departed: its track goes on
+      auto& tr = tracks_[track_of_[k]];
+      tr.t.push_back(t), tr.x.push_back(p.x[i].x), tr.z.push_back(p.x[i].z);
+      --remaining_[k];
+      continue;
+    }
+    if (remaining_[k] == 0) continue;  // track complete
+    const std::size_t at = k * b + static_cast<std::size_t>(head_);
+    ring_t_[at] = t, ring_x_[at] = p.x[i].x, ring_z_[at] = p.x[i].z;
+    fill_[k] = std::min(fill_[k] + 1, before_);
+    if (p.v[i].x <= speed_ || tracks_.size() >= max_tracks_) continue;
+    // departs now: the ring (oldest first) is the track's start
+    Track tr;
+    tr.id = id;
+    tr.departure_time = t;
+    tr.drag_at_departure = drag[i];
+    tr.force_at_departure = force[i];
+    tr.diameter = 2 * p.radius[i];
+    for (int j = fill_[k] - 1; j >= 0; --j) {
+      const std::size_t q = k * b + static_cast<std::size_t>((head_ - j + before_) % before_);
+      tr.t.push_back(ring_t_[q]), tr.x.push_back(ring_x_[q]), tr.z.push_back(ring_z_[q]);
+    }
+    track_of_[k] = tracks_.size();
+    tracks_.push_back(std::move(tr));
+    remaining_[k] = after_;
+  }
+  head_ = (head_ + 1) % before_;
+}
+
 double box_porosity(const dem::Particles& p, const dem::Vec3& lo, const dem::Vec3& hi) {
   const double box = (hi.x - lo.x) * (hi.y - lo.y) * (hi.z - lo.z);
   if (!(box > 0)) return 1.0;

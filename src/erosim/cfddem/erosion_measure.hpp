@@ -91,6 +91,42 @@ struct ErosionRate {
 ErosionRate fit_erosion_rate(const std::vector<ErosionSample>& history, double t_start, double porosity,
                              double area_m2, double mean_grain_volume_m3);
 
+/// Incipient motion (dissertation §4.3, Fig. 4-33): the first grains of a set (the sample's surface
+/// layer) to depart, a grain departing when its streamwise velocity first exceeds `departure_speed`
+/// (0.1 m/s, §4.3.1). Each step the tracker keeps the last `before` positions of every watched grain
+/// (a ring buffer, no allocation), so a departing grain's track starts before its departure; after
+/// it, `after` more positions are kept. The fluid force at departure is kept with it.
+class DepartureTracker {
+ public:
+  struct Track {
+    std::int64_t id = 0;
+    double departure_time = 0;
+    dem::Vec3 drag_at_departure, force_at_departure;  ///< N (drag; all fluid forces)
+    double diameter = 0;
+    std::vector<double> t, x, z;  ///< the track (s, m, m)
+  };
+  DepartureTracker() = default;
+  DepartureTracker(std::vector<std::int64_t> ids, std::size_t max_tracks, double departure_speed, int before,
+                   int after);
+  /// One step: positions and velocities of `p`, the fluid forces by storage index.
+  void step(double t, const dem::Particles& p, const std::vector<dem::Vec3>& drag,
+            const std::vector<dem::Vec3>& force);
+  /// The tracks of the departed grains, in order of departure (complete or cut by the end of the run).
+  const std::vector<Track>& tracks() const { return tracks_; }
+
+ private:
+  std::vector<std::int64_t> slot_;  ///< by id: its ring slot, -1 not watched
+  std::vector<std::int64_t> ids_;
+  std::vector<double> ring_t_, ring_x_, ring_z_;
+  std::vector<int> fill_;       ///< positions in each ring so far
+  std::vector<int> remaining_;  ///< by slot: after-departure positions still to record, -1 not departed
+  std::vector<std::size_t> track_of_;  ///< by slot: its index in tracks_
+  int head_ = 0, before_ = 0, after_ = 0;
+  std::size_t max_tracks_ = 0;
+  double speed_ = 0.1;
+  std::vector<Track> tracks_;
+};
+
 /// Porosity of a box [lo, hi] filled with grains: 1 - (solid volume inside the box) / (box volume),
 /// each sphere's volume clipped to the box by slicing along z (exact for the top and bottom faces,
 /// the usual case of a sample flush with a floor; the sides count a grain by its centre).
