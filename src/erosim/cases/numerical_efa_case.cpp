@@ -75,6 +75,8 @@ struct VelocityResult {
   std::vector<cfddem::ErosionSample> history;
   std::vector<cfddem::DepartureTracker::Track> departures;  // incipient motion (§4.3)
   double wall_time = 0;
+  double particle_steps = 0;      // sum over the DEM steps of the grains moved
+  cfddem::CouplingTimers timers;  // wall time per phase
 };
 
 class NumericalEfaCase final : public CaseType {
@@ -281,6 +283,11 @@ class NumericalEfaCase final : public CaseType {
     r.eroded_grains = static_cast<std::size_t>(run["eroded_grains"].as_double());
     r.eroded_mass = run["eroded_mass_kg"].as_double();
     r.wall_time = run["wall_time_s"].as_double();
+    r.particle_steps = run["particle_steps"].as_double();
+    auto prof = run["phase_wall_time"];
+    for (int k = 0; k < static_cast<int>(cfddem::CouplingPhase::count); ++k)
+      r.timers.seconds[static_cast<std::size_t>(k)] =
+          prof[std::string(cfddem::phase_name(static_cast<cfddem::CouplingPhase>(k))) + "_s"].as_double();
     const auto t = core::CsvTable::read(dir / "erosion_history_v01.csv");
     const double bulk = (1 - porosity_) * bed_.area();
     for (std::size_t i = 0; i < t.rows(); ++i)
@@ -475,6 +482,7 @@ class NumericalEfaCase final : public CaseType {
     const auto n_steps = static_cast<std::int64_t>(std::llround(run_time_ / dtf));
     double next_output = output_interval_;
     for (std::int64_t s = 1; s <= n_steps; ++s) {
+      r.particle_steps += static_cast<double>(sim->particles().size()) * solver.substeps();
       solver.step();
       const double t = static_cast<double>(s) * dtf;
       tracker.step(t, sim->particles(), solver.particle_fluid_forces(true),
@@ -500,6 +508,8 @@ class NumericalEfaCase final : public CaseType {
     ch.water_viscosity_pa_s = water_viscosity_;
     r.tau_moody = geotech::efa_shear_stress_pa(r.velocity, ch);
     r.departures = tracker.tracks();
+    r.timers = solver.timers();
+    core::log_info("numerical_efa: v = {:.3g} m/s phase profile: {}", r.velocity, r.timers.profile());
     if (ctx.out) {
       history->close();
       ctx.out->record(ctx.out->path(fmt::format("erosion_history_{}.csv", tag)));
@@ -605,6 +615,12 @@ class NumericalEfaCase final : public CaseType {
       j["eroded_mass_kg"] = r.eroded_mass;
       j["departures"] = r.departures.size();
       j["wall_time_s"] = r.wall_time;
+      j["particle_steps"] = r.particle_steps;
+      core::Json prof = core::Json::object();
+      for (int k = 0; k < static_cast<int>(cfddem::CouplingPhase::count); ++k)
+        prof[std::string(cfddem::phase_name(static_cast<cfddem::CouplingPhase>(k))) + "_s"] =
+            r.timers.seconds[static_cast<std::size_t>(k)];
+      j["phase_wall_time"] = prof;
       table.push_back(j);
     }
     out["runs"] = table;
