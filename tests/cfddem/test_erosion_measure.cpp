@@ -76,7 +76,7 @@ TEST(ErosionRate, SlopeOfTheEroddedDepthInMillimetresPerHour) {
     const std::size_t grains = k < 2 ? 0 : static_cast<std::size_t>(k - 2);
     h.push_back({t, grains, vg * static_cast<double>(grains)});
   }
-  const auto r = fit_erosion_rate(h, 0.2, n, area, vg);
+  const auto r = fit_erosion_rate(h, 0.2, n, area, vg, 1.0);
   const double expected = vg / ((1 - n) * area) / 0.1 * 1e3 * 3600;  // mm/hr
   EXPECT_NEAR(r.rate_mm_per_hr, expected, 1e-9 * expected);
   EXPECT_EQ(r.grains_in_window, 8u);
@@ -91,7 +91,7 @@ TEST(ErosionRate, NoGrainInTheWindowIsBelowTheResolutionNotZeroErosion) {
   const double vg = 1e-9, n = 0.4, area = 1e-3;
   // two grains left during the start-up, none afterwards
   std::vector<ErosionSample> h{{0.0, 0, 0}, {0.1, 2, 2 * vg}, {0.5, 2, 2 * vg}, {1.0, 2, 2 * vg}};
-  const auto r = fit_erosion_rate(h, 0.2, n, area, vg);
+  const auto r = fit_erosion_rate(h, 0.2, n, area, vg, 1.0);
   EXPECT_TRUE(r.below_resolution);
   EXPECT_EQ(r.rate_mm_per_hr, 0.0);
   const double one = vg / ((1 - n) * area) / 0.5 * 1e3 * 3600;
@@ -101,9 +101,30 @@ TEST(ErosionRate, NoGrainInTheWindowIsBelowTheResolutionNotZeroErosion) {
 
 TEST(ErosionRate, FewerThanTwoSamplesInTheWindowGiveNoRate) {
   std::vector<ErosionSample> h{{0.0, 0, 0}, {1.0, 3, 3e-9}};
-  const auto r = fit_erosion_rate(h, 0.5, 0.4, 1e-3, 1e-9);
+  const auto r = fit_erosion_rate(h, 0.5, 0.4, 1e-3, 1e-9, 1.0);
   EXPECT_EQ(r.window_s, 0.0);
   EXPECT_EQ(r.rate_mm_per_hr, 0.0);
+}
+
+TEST(ErosionRate, TheWindowEndsWhereTheSurfaceHasRecededByTheDepthLimit) {
+  // one grain per 0.1 s from t = 0; depth per grain d1 = Vg / ((1 - n) A); limit 3.5 d1: the
+  // window ends at the 4th grain (t = 0.4 s), the first sample past the limit
+  const double vg = 1e-9, n = 0.4, area = 1e-3, d1 = vg / ((1 - n) * area);
+  std::vector<ErosionSample> h;
+  for (int k = 0; k <= 10; ++k) h.push_back({0.1 * k, static_cast<std::size_t>(k), vg * k});
+  auto r = fit_erosion_rate(h, 0.15, n, area, vg, 3.5 * d1);
+  EXPECT_TRUE(r.receded);
+  EXPECT_FALSE(r.receded_in_startup);
+  EXPECT_NEAR(r.window_start_s, 0.2, 1e-12);
+  EXPECT_NEAR(r.window_end_s, 0.4, 1e-12);
+  EXPECT_NEAR(r.rate_mm_per_hr, d1 / 0.1 * 3.6e6, 1e-9 * d1 / 0.1 * 3.6e6);
+  // the limit passed during the start-up: the window is [0, 0.2 s]
+  r = fit_erosion_rate(h, 0.5, n, area, vg, 1.5 * d1);
+  EXPECT_TRUE(r.receded_in_startup);
+  EXPECT_NEAR(r.window_start_s, 0.0, 1e-12);
+  EXPECT_NEAR(r.window_end_s, 0.2, 1e-12);
+  EXPECT_EQ(r.grains_in_window, 2u);
+  EXPECT_NEAR(r.rate_mm_per_hr, d1 / 0.1 * 3.6e6, 1e-9 * d1 / 0.1 * 3.6e6);
 }
 
 TEST(BoxPorosity, SpheresCutByTheTopFaceCountOnlyTheirPartInside) {

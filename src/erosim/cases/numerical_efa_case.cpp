@@ -157,6 +157,9 @@ class NumericalEfaCase final : public CaseType {
     const core::Section e = root.section_or_empty("erosion");
     rule_.lift_diameters = e.get_positive_or("lift_diameters", 1.0);
     rule_.downstream_diameters = e.get_positive_or("downstream_diameters", 1.0);
+    // the fit window ends where the stationary sample has receded by this many D50 (its surface is
+    // no longer flush with the floor, which the EFA's piston keeps it)
+    max_depth_d50_ = e.get_positive_or("max_depth_d50", 1.0);
 
     // the turbulence (k-epsilon, the dissertation's choice) from the largest velocity
     read_coupled_turbulence(settings_, root, bed_.flow_length_scale, velocities_.back());
@@ -495,8 +498,8 @@ class NumericalEfaCase final : public CaseType {
     }
     progress.finish();
     (void)t0;
-    r.rate =
-        cfddem::fit_erosion_rate(r.history, startup_, porosity_, bed_.area(), ledger.mean_grain_volume());
+    r.rate = cfddem::fit_erosion_rate(r.history, startup_, porosity_, bed_.area(), ledger.mean_grain_volume(),
+                                      max_depth_d50_ * grains_.d50());
     r.eroded_grains = ledger.eroded_grains();
     r.eroded_mass = ledger.eroded_mass(materials_[grains_.material].density);
     r.tau_bed = tau_n ? tau_bed_sum / tau_n : 0.0;
@@ -611,6 +614,9 @@ class NumericalEfaCase final : public CaseType {
       j["rate_uncertainty_mm_per_hr"] = r.rate.uncertainty_mm_per_hr;
       j["resolution_mm_per_hr"] = r.rate.resolution_mm_per_hr;
       j["below_resolution"] = r.rate.below_resolution;
+      j["window_s"] = std::vector<double>{r.rate.window_start_s, r.rate.window_end_s};
+      j["surface_receded"] = r.rate.receded;
+      j["receded_in_startup"] = r.rate.receded_in_startup;
       j["eroded_grains"] = r.eroded_grains;
       j["eroded_mass_kg"] = r.eroded_mass;
       j["departures"] = r.departures.size();
@@ -732,7 +738,7 @@ class NumericalEfaCase final : public CaseType {
   std::vector<double> velocities_;
   double run_time_ = 0, startup_ = 0, dem_dt_ = 0, output_interval_ = 0;
   double target_porosity_ = 0.4, overfill_ = 1.3, settle_time_ = 0.5, water_viscosity_ = 1e-3;
-  double porosity_ = 0;
+  double porosity_ = 0, max_depth_d50_ = 1.0;
   std::optional<double> deposition_friction_;
   std::size_t sample_grains_ = 0;
   std::optional<std::filesystem::path> checkpoint_in_, measured_file_;
@@ -767,6 +773,8 @@ void register_numerical_efa_case(CaseRegistry& r) {
       {"measured.file", "-", "none", "CSV", "a measured EF to overlay (rate_mm_per_hr with v and/or tau)"},
       {"erosion.lift_diameters", "-", "1", "> 0", "eroded: centre above the surface by this many D"},
       {"erosion.downstream_diameters", "-", "1", "> 0", "eroded: beyond the sample's edge by this many D"},
+      {"erosion.max_depth_d50", "-", "1", "> 0",
+       "the fit window ends where the surface receded this many D50"},
       {"fluid.turbulence", "-", "\"laminar\"", "a turbulence model", "k_epsilon is the dissertation's"}};
   params.insert(params.end(), own.begin(), own.end());
   r.add(

@@ -79,13 +79,28 @@ bool ErodedLedger::is_eroded(std::int64_t id) const {
 }
 
 ErosionRate fit_erosion_rate(const std::vector<ErosionSample>& history, double t_start, double porosity,
-                             double area_m2, double mean_grain_volume_m3) {
+                             double area_m2, double mean_grain_volume_m3, double max_depth_m) {
   ErosionRate r;
-  std::vector<const ErosionSample*> w;
-  for (const auto& s : history)
-    if (s.time_s >= t_start) w.push_back(&s);
-  if (w.size() < 2 || !(area_m2 > 0) || !(porosity < 1)) return r;
+  if (!(area_m2 > 0) || !(porosity < 1)) return r;
   const double bulk = (1 - porosity) * area_m2;  // m^3 of solid per m of eroded depth
+  // the end of the window: the first sample past the depth limit (inclusive)
+  std::size_t end = history.size();
+  for (std::size_t i = 0; i < history.size(); ++i)
+    if (history[i].eroded_volume_m3 / bulk > max_depth_m) {
+      end = i + 1;
+      r.receded = true;
+      break;
+    }
+  if (r.receded && history[end - 1].time_s <= t_start) {
+    r.receded_in_startup = true;
+    t_start = 0;
+  }
+  std::vector<const ErosionSample*> w;
+  for (std::size_t i = 0; i < end; ++i)
+    if (history[i].time_s >= t_start) w.push_back(&history[i]);
+  if (w.size() < 2) return r;
+  r.window_start_s = w.front()->time_s;
+  r.window_end_s = w.back()->time_s;
   // least-squares slope of z(t) = V(t) / bulk
   double st = 0, sz = 0;
   for (const auto* s : w) st += s->time_s, sz += s->eroded_volume_m3 / bulk;

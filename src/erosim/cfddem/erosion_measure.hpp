@@ -84,12 +84,21 @@ struct ErosionRate {
   double window_s = 0;               ///< T
   bool below_resolution = false;     ///< N = 0: rate_mm_per_hr is 0 and the bound is upper_bound
   double upper_bound_mm_per_hr = 0;  ///< with N = 0: 1.84 grains over T
+  double window_start_s = 0, window_end_s = 0;
+  bool receded = false;             ///< the window ends where the eroded depth passed max_depth_m
+  bool receded_in_startup = false;  ///< ... already before t_start: the window starts at 0
 };
 
 /// Fit of the erosion rate over the samples with time_s >= t_start (at least two of them; else the
 /// window is empty and everything is zero), for a sample of porosity n and plan area A (m^2).
+///
+/// A stationary sample is an EFA sample only while its surface is about flush with the floor: the
+/// EFA's piston keeps it there, while the simulated sample recedes as it erodes and the flow over
+/// the pit shelters it. So the window also ends at the first sample where the eroded depth exceeds
+/// `max_depth_m` (> 0; infinite: no limit). When that happens before t_start (fast erosion: the
+/// surface receded during the start-up), the window is [0, that time] instead, flagged.
 ErosionRate fit_erosion_rate(const std::vector<ErosionSample>& history, double t_start, double porosity,
-                             double area_m2, double mean_grain_volume_m3);
+                             double area_m2, double mean_grain_volume_m3, double max_depth_m);
 
 /// Incipient motion (dissertation §4.3, Fig. 4-33): the first grains of a set (the sample's surface
 /// layer) to depart, a grain departing when its streamwise velocity first exceeds `departure_speed`
