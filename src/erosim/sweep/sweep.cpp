@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "erosim/cases/case_type.hpp"
+#include "erosim/cases/case_util.hpp"
 #include "erosim/core/config.hpp"
 #include "erosim/core/csv.hpp"
 #include "erosim/core/error.hpp"
@@ -19,6 +20,7 @@
 #include "erosim/core/log.hpp"
 #include "erosim/core/plot.hpp"
 #include "erosim/core/registry.hpp"
+#include "erosim/geotech/erosion_category.hpp"
 
 namespace erosim::sweep {
 
@@ -399,6 +401,45 @@ std::vector<double> main_effects(const SweepSpec& spec, const std::vector<RowOut
   return effects;
 }
 
+namespace {
+/// The rows' erosion functions (numerical_efa.csv of every finished numerical_efa row, the resolved
+/// rates) on the velocity and the shear-stress chart; returns the PNGs written.
+std::vector<std::string> plot_erosion_function_family(const SweepSpec& spec,
+                                                      const std::vector<RowOutcome>& outcomes,
+                                                      const fs::path& outdir) {
+  std::vector<std::string> written;
+  for (const bool by_v : {true, false}) {
+    const auto basis = by_v ? geotech::ErosionBasis::velocity : geotech::ErosionBasis::shear_stress;
+    core::PlotSpec p = cases::erosion_chart_plot(
+        geotech::erosion_chart(basis), by_v ? "Erosion functions of the sweep (numerical EFA)"
+                                            : "Erosion functions of the sweep (numerical EFA, Moody shear)");
+    for (std::size_t k = 0; k < spec.rows.size(); ++k) {
+      const core::Json* type = outcomes[k].summary.find("case_type");
+      if (outcomes[k].status != RowOutcome::Status::done || !type || type->as_string() != "numerical_efa")
+        continue;
+      const fs::path csv = outdir / spec.rows[k].id / "numerical_efa.csv";
+      if (!fs::exists(csv)) continue;
+      const auto t = core::CsvTable::read(csv, {"status"});
+      std::string label;
+      for (std::size_t q = 0; q < spec.parameters.size(); ++q)
+        label += (q ? ", " : "") + spec.parameters[q] + " = " + spec.rows[k].values[q];
+      std::replace(label.begin(), label.end(), '_', ' ');
+      core::PlotSeries s{label, {}, {}, "linespoints", "pt 7 ps 1.1 lw 1.5"};
+      const auto& x = t.column(by_v ? "velocity_m_per_s" : "shear_stress_moody_pa");
+      const auto& z = t.column("rate_mm_per_hr");
+      const auto& status = t.text_column("status");
+      for (std::size_t i = 0; i < t.rows(); ++i)
+        if (status[i] == "measured" && z[i] > 0) s.x.push_back(x[i]), s.y.push_back(z[i]);
+      if (!s.x.empty()) p.series.push_back(std::move(s));
+    }
+    if (p.series.empty()) continue;
+    const std::string stem = by_v ? "erosion_functions_velocity" : "erosion_functions_shear";
+    if (core::render_plot(p, outdir / "plots" / stem)) written.push_back("plots/" + stem + ".png");
+  }
+  return written;
+}
+}  // namespace
+
 core::Json write_report(const SweepSpec& spec, const std::vector<RowOutcome>& outcomes,
                         const fs::path& outdir, bool plots) {
   write_table(spec, outcomes, outdir);
@@ -458,6 +499,11 @@ core::Json write_report(const SweepSpec& spec, const std::vector<RowOutcome>& ou
         if (core::render_plot(q, outdir / "plots" / stem)) files.push_back("plots/" + stem + ".png");
       }
   }
+
+  // A numerical-EFA sweep (§5.1.2-5.1.6, Figs 5-2..5-15): the family of erosion functions, one per
+  // row, on Briaud's category charts.
+  if (plots && core::plotting_available())
+    for (const auto& stem : plot_erosion_function_family(spec, outcomes, outdir)) files.push_back(stem);
 
   core::Json summary = core::Json::object();
   summary["case_type"] = "sweep";
