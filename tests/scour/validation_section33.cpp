@@ -7,14 +7,22 @@
 // smooth, docs/validation.md §8). Tolerance: SPEC §5.4's 25 % on peaks (the dissertation's values come
 // from another RANS code). Within it: asserted. Outside it: known misses (tests/validation_util.hpp)
 // with the deviation recorded in docs/validation.md §8, printed to 0.1 Pa:
-//  - HET plateau (mean over 0.5-0.9 L) at 10 min: 7.49 Pa against 10.2 Pa (-26.6 %; "corner slide
-//    d / sin theta" column of "The dissertation's §3.3 evolution: HET"): the roughness RH = 3 mm our
-//    sand-grain wall law cannot represent on a 6 mm hole; ours is the smooth-pipe (Blasius) value.
+//  - HET plateau (mean over 0.5-0.9 L) at 10 min: 7.45-7.50 Pa against 10.2 Pa (-26.5 to -27.0 %;
+//    "HET 10-minute peak: not reproducible" in docs/validation.md §8, six runs at the case's settings
+//    perturbed by 10 % or less): the roughness RH = 3 mm our sand-grain wall law cannot represent on a
+//    6 mm hole; ours is the smooth-pipe (Blasius) value.
+//  - HET peak (the largest stress along the hole, at its entry) at 1 and 10 min: NOT compared with the
+//    dissertation, printed only. It is not a reproducible result of this case: the entry's wall
+//    erodes into ripples of 1-3 mm (from the first minute, under the separation and re-attachment
+//    behind the sharp entry), and the peak is one face on one ripple; a 10 % change of the solver
+//    tolerance moves it from 67.2 to 51.8 Pa at 1 min and from 28.2 to 16.1 Pa at 10 min, while the
+//    mean diameter moves by 0.09 % (docs/validation.md §8, "HET 10-minute peak: not reproducible").
+//    Its reproducibility is the known miss here: the two runs' peaks should agree within 5 %.
 //  - BET bottom peak away from the corner (r < 45 mm) at 10 min: 78.6 Pa against 60 Pa (+31 %; "The
 //    dissertation's §3.3 evolution: BET"): our stress decays more slowly (x0.78 against x0.56), the
 //    gap sensitivity of the rigid BET (§7). The corner values (r > 45 mm, side below 3 mm) are
 //    one- or two-face values beside the separation (§8), not results: not compared.
-// About 1 min (HET) and 2-7 min (BET) of wall time on one thread.
+// About 2 min (HET, two runs) and 2-7 min (BET) of wall time on one thread.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -52,11 +60,12 @@ std::vector<ShearRow> read_shear(const std::filesystem::path& csv) {
   return rows;
 }
 
-std::filesystem::path run_case(const std::string& name) {
-  const auto dir = fresh_dir(process_scratch_dir("erosim_scour_s33", true) / name);
+std::filesystem::path run_case(const std::string& name, const std::string& sets = "",
+                               const std::string& tag = "") {
+  const auto dir = fresh_dir(process_scratch_dir("erosim_scour_s33", true) / (name + tag));
   const std::string file = std::string(EROSIM_SOURCE_DIR) + "/cases/scour/" + name + ".toml";
   const auto r = run_erosim("-q run " + file + " --threads 1 --no-plots -o " + dir.string() +
-                            " --set output.vtk=false --set output.checkpoint=false");
+                            " --set output.vtk=false --set output.checkpoint=false" + sets);
   EXPECT_EQ(r.code, 0) << r.err;
   return dir;
 }
@@ -76,29 +85,60 @@ void expect_within_25(double ours, double ref, const std::string& what) {
 
 }  // namespace
 
-TEST(ScourSection33, HetTenMinutes) {
-  const auto dir = run_case("het");
-  std::string header;
-  const auto hist = read_csv_rows(dir / "scour_history.csv", header);
-  ASSERT_EQ(header.rfind("time_s,mean_diameter_mm,max_diameter_mm,peak_shear_stress_pa", 0), 0u) << header;
-  // peak: the largest stress along the hole (at the entry)
-  expect_within_25(at_time(hist, 60)[3], 71.1, "HET peak at 1 min vs the dissertation");
-  expect_within_25(at_time(hist, 600)[3], 14.2, "HET peak at 10 min vs the dissertation");
-  // plateau: the mean over 0.5 L - 0.9 L of the hole (L = 116.4 mm)
+// The plateau: the mean over 0.5 L - 0.9 L of the hole (L = 116.4 mm) at time t.
+double het_plateau(const std::filesystem::path& dir, double t) {
   const double L = 116.4;
   double s = 0;
   int n = 0;
   for (const auto& row : read_shear(dir / "shear_history.csv"))
-    if (std::abs(row.t - 600) < 1e-6 && row.position_mm > 0.5 * L && row.position_mm < 0.9 * L)
+    if (std::abs(row.t - t) < 1e-6 && row.position_mm > 0.5 * L && row.position_mm < 0.9 * L)
       s += row.tau, ++n;
-  ASSERT_GT(n, 0);
-  const double plateau = s / n;
-  std::printf("HET plateau at 10 min: %.2f Pa (%d faces)\n", plateau, n);
+  EXPECT_GT(n, 0);
+  return n > 0 ? s / n : std::nan("");
+}
+
+TEST(ScourSection33, HetTenMinutes) {
+  // The case as shipped, and the same case with its solver tolerance 10 % tighter (1e-4 -> 9e-5):
+  // a result of the case must not depend on that.
+  const auto dir = run_case("het");
+  const auto tight = run_case("het", " --set solver.tolerance=9e-5", "_tol9e-5");
+  std::string header;
+  const auto hist = read_csv_rows(dir / "scour_history.csv", header);
+  ASSERT_EQ(header.rfind("time_s,mean_diameter_mm,max_diameter_mm,peak_shear_stress_pa", 0), 0u) << header;
+  const auto hist_tight = read_csv_rows(tight / "scour_history.csv", header);
+  // Reproducible results: the mean diameter and the plateau within 1 % between the two runs (six
+  // runs perturbed by up to 10 % spread by 0.36 % and 0.66 %, docs/validation.md §8).
+  for (double t : {60.0, 600.0}) {
+    const double d = at_time(hist, t)[1], dt = at_time(hist_tight, t)[1];
+    std::printf("HET mean diameter at %.0f s: %.4f mm (tolerance 9e-5: %.4f mm, %+.2f %%)\n", t, d, dt,
+                100 * (dt / d - 1));
+    EXPECT_NEAR(dt / d, 1.0, 0.01) << "mean diameter at " << t << " s";
+  }
+  const double plateau = het_plateau(dir, 600), plateau_tight = het_plateau(tight, 600);
+  std::printf("HET plateau at 10 min: %.3f Pa (tolerance 9e-5: %.3f Pa)\n", plateau, plateau_tight);
+  EXPECT_NEAR(plateau_tight / plateau, 1.0, 0.01) << "plateau at 10 min";
   EXPECT_KNOWN_MISS(
       (erosim::testing::KnownMiss{"HET plateau at 10 min vs the dissertation's 10.2 Pa (RH 3 mm)", 0.25,
-                                  7.49 / 10.2 - 1, 7.49 / 10.2 - 1, 0.005 / 10.2,
-                                  "docs/validation.md §8 §3.3 evolution: HET"}),
+                                  7.45 / 10.2 - 1, 7.50 / 10.2 - 1, 0.005 / 10.2,
+                                  "docs/validation.md §8 HET 10-minute peak: not reproducible"}),
       plateau / 10.2 - 1);
+  // The peak (the largest stress along the hole, at the entry): printed against the dissertation,
+  // not asserted; its reproducibility is the known miss: |peak(9e-5) / peak(1e-4) - 1|, recorded
+  // 22.9 % at 1 min and 42.8 % at 10 min; the goal: within 5 %.
+  const double recorded[] = {0.229, 0.428};
+  int k = 0;
+  for (double t : {60.0, 600.0}) {
+    const double p = at_time(hist, t)[3], pt = at_time(hist_tight, t)[3];
+    std::printf("HET peak at %.0f s: %.2f Pa (tolerance 9e-5: %.2f Pa); the dissertation %.1f Pa\n", t, p, pt,
+                t < 100 ? 71.1 : 14.2);
+    EXPECT_KNOWN_MISS(
+        (erosim::testing::KnownMiss{"HET entry peak at " + std::to_string(static_cast<int>(t)) +
+                                        " s, solver tolerance 9e-5 against 1e-4 (reproducible: within 5 %)",
+                                    0.05, recorded[k], recorded[k], 0.0005,
+                                    "docs/validation.md §8 HET 10-minute peak: not reproducible"}),
+        std::abs(pt / p - 1));
+    ++k;
+  }
 }
 
 TEST(ScourSection33, BetTenMinutes) {
