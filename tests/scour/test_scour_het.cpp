@@ -128,3 +128,21 @@ TEST(ScourHet, RestartGivesTheSameResult) {
   EXPECT_LT(dmax, 1e-9);  // m: 1e-6 of the 1 mm displacement
   EXPECT_NEAR(a.mean_diameter, b.mean_diameter, 1e-9);
 }
+
+// The case checks a checkpoint file's header before the run (is_checkpoint) and restore() reads
+// it: every version restore() reads must pass that check. ESCOUR02 (before the flow-solve counters)
+// was read by restore() but refused by is_checkpoint, so `initial.checkpoint` of such a file
+// failed as "not a scour checkpoint".
+TEST(ScourCheckpoint, EveryVersionRestoreReadsIsRecognised) {
+  const HetCase h;
+  const geotech::LinearErosionFunction ef(h.k_mm_per_hr_per_pa, h.tau_c);
+  scour::AnalyticHetShearSource src(h.g, h.c, 0.3e-3, h.dp(), {"soil"});
+  scour::ScourLoop loop(src, ef, scour::ScourSettings{});
+  loop.start();
+  const std::string cp = loop.checkpoint({});
+  EXPECT_TRUE(scour::ScourLoop::is_checkpoint(cp));
+  for (const char* v : {"ESCOUR01", "ESCOUR02", "ESCOUR03"})
+    EXPECT_TRUE(scour::ScourLoop::is_checkpoint(std::string(v) + "rest")) << v;
+  for (const char* v : {"ESCOUR04", "ESCOUR0", "", "EDEM0001"})
+    EXPECT_FALSE(scour::ScourLoop::is_checkpoint(v)) << v;
+}

@@ -147,7 +147,8 @@ class ScourCase final : public CaseType {
       f.read(head.data(), static_cast<std::streamsize>(head.size()));
       head.resize(static_cast<std::size_t>(f.gcount()));
       if (!scour::ScourLoop::is_checkpoint(head))
-        throw in.error("checkpoint", "not a scour checkpoint (no ESCOUR02 header)",
+        throw in.error("checkpoint",
+                       "not a scour checkpoint (no ESCOUR03 header, nor the older ESCOUR02 or ESCOUR01)",
                        "a checkpoint.bin written by a run of this case");
     }
 

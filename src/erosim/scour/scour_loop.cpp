@@ -698,7 +698,9 @@ std::string ScourLoop::checkpoint(const std::vector<double>& extra) const {
 }
 
 bool ScourLoop::is_checkpoint(std::string_view head) {
+  // every version restore() reads
   return head.substr(0, 8) == std::string_view(checkpoint_magic, 8) ||
+         head.substr(0, 8) == std::string_view(checkpoint_magic_v2, 8) ||
          head.substr(0, 8) == std::string_view(checkpoint_magic_v1, 8);
 }
 
