@@ -54,10 +54,15 @@ class BetRig final : public FlowRig {
     return {a, a, g_.rod_inner_diameter, g_.rod_inner_diameter};
   }
   FlowDrive drive() const override { return {"", 5.68e-3, false}; }  // flow_rate_m3_per_s, SPEC §5.4
-  // SIMPLE (alpha_U 0.7, alpha_p 0.3) with linear-upwind (the turn at the bottom is not
-  // grid-aligned), 100 start-up iterations.
+  // SIMPLEC (alpha_U 0.9, alpha_p 1) with linear-upwind (the turn at the bottom is not
+  // grid-aligned), 100 start-up iterations. SIMPLE (0.7 / 0.3), the default until issue 18, never
+  // converges the 5.68e-3 m3/s example (cases/flow/bet.toml): from iteration ~1000 its pressure
+  // residual cycles with period 6 between 2.5e-4 and 8.1e-4 (Ux 1e-6, balances closed to 3e-14
+  // and 1.5e-5), so the case ended unconverged at 3000 iterations (exit 3). SIMPLEC converges it to
+  // 1e-4 in 791 iterations, peaks within 0.15 % of the stalled SIMPLE run's (docs/validation.md §7,
+  // "BET: SIMPLEC by default"). The scour cases keep SIMPLE ([solver] consistent = false).
   SolverDefaults solver_defaults() const override {
-    return {false, false, cfd::Convection::linear_upwind, 100, 100};
+    return {true, false, cfd::Convection::linear_upwind, 100, 100};
   }
 
   mesh::Mesh make_mesh(const mesh::MeshControls& c, double first_cell) const override {
