@@ -8,9 +8,9 @@
 // from another RANS code). Within it: asserted. Outside it: known misses (tests/validation_util.hpp)
 // with the deviation recorded in docs/validation.md §8, printed to 0.1 Pa:
 //  - HET plateau (mean over 0.5-0.9 L) at 10 min: 7.45-7.50 Pa against 10.2 Pa (-26.5 to -27.0 %;
-//    "HET 10-minute peak: not reproducible" in docs/validation.md §8, six runs at the case's settings
-//    perturbed by 10 % or less): the roughness RH = 3 mm our sand-grain wall law cannot represent on a
-//    6 mm hole; ours is the smooth-pipe (Blasius) value.
+//    "HET 10-minute peak: not reproducible" in docs/validation.md §8: nine runs, four code versions and
+//    the case's settings perturbed by 10 % or less): the roughness RH = 3 mm our sand-grain wall law cannot
+//    represent on a 6 mm hole; ours is the smooth-pipe (Blasius) value.
 //  - HET peak (the largest stress along the hole, at its entry) at 1 and 10 min: NOT compared with the
 //    dissertation, printed only. It is not a reproducible result of this case: the entry's wall
 //    erodes into ripples of 1-3 mm (from the first minute, under the separation and re-attachment
@@ -106,8 +106,9 @@ TEST(ScourSection33, HetTenMinutes) {
   const auto hist = read_csv_rows(dir / "scour_history.csv", header);
   ASSERT_EQ(header.rfind("time_s,mean_diameter_mm,max_diameter_mm,peak_shear_stress_pa", 0), 0u) << header;
   const auto hist_tight = read_csv_rows(tight / "scour_history.csv", header);
-  // Reproducible results: the mean diameter and the plateau within 1 % between the two runs (six
-  // runs perturbed by up to 10 % spread by 0.36 % and 0.66 %, docs/validation.md §8).
+  // Reproducible results: the mean diameter and the plateau within 1 % between the two runs (nine
+  // runs, four code versions and settings perturbed by up to 10 %, spread by 0.36 % and 0.66 %,
+  // docs/validation.md §8).
   for (double t : {60.0, 600.0}) {
     const double d = at_time(hist, t)[1], dt = at_time(hist_tight, t)[1];
     std::printf("HET mean diameter at %.0f s: %.4f mm (tolerance 9e-5: %.4f mm, %+.2f %%)\n", t, d, dt,
