@@ -134,9 +134,26 @@ void collect_verdicts(const core::Json& v, const std::string& parent, int depth,
   }
 }
 
+/// The unit of a quantity reported as {"value": ..., "method": ...} (the numerical EFA's
+/// thresholds), whose key names no unit.
+std::string value_unit(const std::string& parent) {
+  static const std::map<std::string, std::string> units{{"critical_velocity", "m/s"},
+                                                        {"critical_shear_stress", "Pa"}};
+  const auto it = units.find(parent);
+  return it == units.end() ? std::string() : it->second;
+}
+
+std::string parent_of(const std::string& path) {
+  const auto dot = path.rfind('.');
+  std::string parent = dot == std::string::npos ? std::string() : path.substr(0, dot);
+  if (const auto d2 = parent.rfind('.'); d2 != std::string::npos) parent = parent.substr(d2 + 1);
+  return parent;
+}
+
 std::string label_of_path(const std::string& path) {
   const auto dot = path.rfind('.');
   if (dot == std::string::npos) return quantity_of(path).label;
+  if (path.substr(dot + 1) == "value") return quantity_of(parent_of(path)).label;
   std::string parent = path.substr(0, dot);
   if (const auto d2 = parent.rfind('.'); d2 != std::string::npos) parent = parent.substr(d2 + 1);
   parent = std::regex_replace(parent, std::regex(R"(\[(\d+)\])"), " $1");
@@ -145,6 +162,7 @@ std::string label_of_path(const std::string& path) {
 
 std::string unit_of_path(const std::string& path) {
   const auto dot = path.rfind('.');
+  if (dot != std::string::npos && path.substr(dot + 1) == "value") return value_unit(parent_of(path));
   return quantity_of(dot == std::string::npos ? path : path.substr(dot + 1)).unit;
 }
 

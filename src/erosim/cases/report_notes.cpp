@@ -37,6 +37,8 @@ std::vector<std::string> headline_keys(const std::string& case_type, const core:
       {"dem", {"particles", "simulated_time_s", "porosity", "coordination_number", "kinetic_energy_j"}},
       {"pack", {"particles", "porosity", "coordination_number", "bed_height_m"}},
       {"cfddem", {"particles", "pressure_drop_pa", "bed_height_m", "min_void_fraction"}},
+      {"numerical_efa",
+       {"critical_velocity.value", "critical_shear_stress.value", "d50_mm", "sample_porosity"}},
   };
   std::vector<std::string> out;
   if (case_type == "scour") {
@@ -118,11 +120,18 @@ std::vector<std::string> known_limitations(const std::string& case_type,
   if (const core::Json* c = summary.find("converged"); c && c->is_bool() && !c->as_bool())
     out.push_back(
         "the flow did not converge to [solver] tolerance; the run accepted it ([solver] allow_unconverged).");
-  if (case_type == "cfddem")
+  if (case_type == "cfddem" || case_type == "numerical_efa")
     out.push_back(
         "CFD-DEM: unresolved coupling (grains smaller than the fluid cells); what is verified and what is "
-        "not "
-        "yet is listed in docs/validation.md §9.");
+        "not yet "
+        "is listed in docs/validation.md §9.");
+  if (case_type == "numerical_efa")
+    out.push_back(
+        "numerical EFA (docs/guide/numerical-efa.md, Limitations): RANS, so the grains feel the mean flow "
+        "only "
+        "and incipient motion needs a larger mean drag than in the flume; the recess spans the channel width "
+        "(the EFA's sample is a 76.2 mm tube); the pressure-gradient force is not in the bed's shear stress; "
+        "each velocity starts from the same fresh sample.");
   return out;
 }
 
