@@ -127,6 +127,28 @@ TEST(ErosionRate, TheWindowEndsWhereTheSurfaceHasRecededByTheDepthLimit) {
   EXPECT_NEAR(r.rate_mm_per_hr, d1 / 0.1 * 3.6e6, 1e-9 * d1 / 0.1 * 3.6e6);
 }
 
+TEST(ErosionRate, TheRunMeanIsTheMassLossOverTheRunTime) {
+  // an armouring sample: 6 grains in the first 0.2 s, then 1 more by 1 s
+  const double vg = 1e-9, n = 0.4, area = 1e-3, d1 = vg / ((1 - n) * area);
+  std::vector<ErosionSample> h{
+      {0.0, 0, 0}, {0.1, 4, 4 * vg}, {0.2, 6, 6 * vg}, {0.6, 6, 6 * vg}, {1.0, 7, 7 * vg}};
+  auto r = erosim::cfddem::mean_erosion_rate(h, n, area, vg, 1.0);
+  EXPECT_NEAR(r.rate_mm_per_hr, 7 * d1 / 1.0 * 3.6e6, 1e-9 * 7 * d1 * 3.6e6);
+  EXPECT_EQ(r.grains_in_window, 7u);
+  EXPECT_NEAR(r.uncertainty_mm_per_hr, r.rate_mm_per_hr / std::sqrt(7.0), 1e-12 * r.rate_mm_per_hr);
+  EXPECT_NEAR(r.resolution_mm_per_hr, d1 * 3.6e6, 1e-9 * d1 * 3.6e6);
+  // past the depth limit of 5 grains at t = 0.2 s: the mean over [0, 0.2 s]
+  r = erosim::cfddem::mean_erosion_rate(h, n, area, vg, 5 * d1);
+  EXPECT_TRUE(r.receded);
+  EXPECT_NEAR(r.window_end_s, 0.2, 1e-12);
+  EXPECT_NEAR(r.rate_mm_per_hr, 6 * d1 / 0.2 * 3.6e6, 1e-9 * 6 * d1 / 0.2 * 3.6e6);
+  // nothing eroded: below the resolution, with the 1.84-grain bound
+  std::vector<ErosionSample> none{{0.0, 0, 0}, {0.5, 0, 0}, {2.0, 0, 0}};
+  r = erosim::cfddem::mean_erosion_rate(none, n, area, vg, 1.0);
+  EXPECT_TRUE(r.below_resolution);
+  EXPECT_NEAR(r.upper_bound_mm_per_hr, 1.84 * d1 / 2.0 * 3.6e6, 1e-9 * d1 * 3.6e6);
+}
+
 TEST(BoxPorosity, SpheresCutByTheTopFaceCountOnlyTheirPartInside) {
   // one sphere of radius r centred on the top face: half of it is inside
   Particles p;

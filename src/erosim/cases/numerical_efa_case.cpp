@@ -69,7 +69,8 @@ std::span<const double> flat(const std::vector<Vec3>& a) {
 struct VelocityResult {
   double velocity = 0;
   double tau_moody = 0, tau_bed = 0, tau_grain = 0;  // Pa
-  cfddem::ErosionRate rate;
+  cfddem::ErosionRate rate;                          // the EF's (erosion.rate: run mean or steady window)
+  cfddem::ErosionRate window_rate;  // the steady-window fit after the start-up, for the record
   std::size_t eroded_grains = 0;
   double eroded_mass = 0;  // kg
   std::vector<cfddem::ErosionSample> history;
@@ -160,6 +161,9 @@ class NumericalEfaCase final : public CaseType {
     // the fit window ends where the stationary sample has receded by this many D50 (its surface is
     // no longer flush with the floor, which the EFA's piston keeps it)
     max_depth_d50_ = e.get_positive_or("max_depth_d50", 1.0);
+    // the EF's rate: the run's mass loss over its time (the dissertation's, §4.2.3), or the
+    // least-squares rate after the start-up (a stationary sample armours, so it decays)
+    rate_method_ = e.get_choice_or("rate", {"run_mean", "steady_window"}, "run_mean");
 
     // the turbulence (k-epsilon, the dissertation's choice) from the largest velocity
     read_coupled_turbulence(settings_, root, bed_.flow_length_scale, velocities_.back());
@@ -283,6 +287,8 @@ class NumericalEfaCase final : public CaseType {
     r.rate.resolution_mm_per_hr = run["resolution_mm_per_hr"].as_double();
     r.rate.below_resolution = run["below_resolution"].as_bool();
     r.rate.upper_bound_mm_per_hr = r.rate.below_resolution ? r.rate.uncertainty_mm_per_hr : 0.0;
+    r.window_rate.rate_mm_per_hr = run["steady_window_rate_mm_per_hr"].as_double();
+    r.window_rate.below_resolution = run["steady_window_below_resolution"].as_bool();
     r.eroded_grains = static_cast<std::size_t>(run["eroded_grains"].as_double());
     r.eroded_mass = run["eroded_mass_kg"].as_double();
     r.wall_time = run["wall_time_s"].as_double();
@@ -498,8 +504,13 @@ class NumericalEfaCase final : public CaseType {
     }
     progress.finish();
     (void)t0;
-    r.rate = cfddem::fit_erosion_rate(r.history, startup_, porosity_, bed_.area(), ledger.mean_grain_volume(),
-                                      max_depth_d50_ * grains_.d50());
+    const double max_depth = max_depth_d50_ * grains_.d50();
+    const auto window = cfddem::fit_erosion_rate(r.history, startup_, porosity_, bed_.area(),
+                                                 ledger.mean_grain_volume(), max_depth);
+    const auto mean =
+        cfddem::mean_erosion_rate(r.history, porosity_, bed_.area(), ledger.mean_grain_volume(), max_depth);
+    r.rate = rate_method_ == "run_mean" ? mean : window;
+    r.window_rate = window;
     r.eroded_grains = ledger.eroded_grains();
     r.eroded_mass = ledger.eroded_mass(materials_[grains_.material].density);
     r.tau_bed = tau_n ? tau_bed_sum / tau_n : 0.0;
@@ -555,22 +566,22 @@ class NumericalEfaCase final : public CaseType {
     return fmt::format("{:.3g} +- {:.2g} mm/hr", r.rate_mm_per_hr, r.uncertainty_mm_per_hr);
   }
 
-  /// The rates the EF's thresholds and category use: a run below its resolution counts as not
-  /// eroding (0) only when its upper bound is below the 0.1 mm/hr threshold; otherwise it says
-  /// nothing about 0.1 mm/hr and is left out (NaN), so the threshold is extrapolated, and says so.
+  /// The rates the EF's thresholds and category use: a run below its resolution did not erode
+  /// resolvably and counts as not eroding (0), as an EFA step without a reading does; the
+  /// threshold is then interpolated linearly from it (interpret efa's rule). When its resolution
+  /// is above 0.1 mm/hr the threshold is the onset of resolved erosion: "resolution_limited".
   static std::vector<double> usable_rates(const std::vector<VelocityResult>& rs) {
     std::vector<double> z;
-    for (const auto& r : rs)
-      z.push_back(!r.rate.below_resolution                                  ? r.rate.rate_mm_per_hr
-                  : r.rate.upper_bound_mm_per_hr < threshold_rate_mm_per_hr ? 0.0
-                                                                            : std::nan(""));
+    for (const auto& r : rs) z.push_back(r.rate.below_resolution ? 0.0 : r.rate.rate_mm_per_hr);
     return z;
   }
 
-  static core::Json threshold_json(const std::vector<double>& x, const std::vector<double>& z) {
-    std::vector<double> xs, zs;
+  static core::Json threshold_json(const std::vector<double>& x, const std::vector<double>& z,
+                                   const std::vector<double>& resolution_all) {
+    std::vector<double> xs, zs, resolution;
     for (std::size_t i = 0; i < x.size(); ++i)
-      if (std::isfinite(z[i])) xs.push_back(x[i]), zs.push_back(z[i]);
+      if (std::isfinite(z[i]))
+        xs.push_back(x[i]), zs.push_back(z[i]), resolution.push_back(resolution_all[i]);
     core::Json j = core::Json::object();
     if (xs.empty()) {
       j["value"] = core::Json();
@@ -582,6 +593,13 @@ class NumericalEfaCase final : public CaseType {
     j["value"] = std::isfinite(t.value) ? core::Json(t.value) : core::Json();
     j["method"] = t.method;
     j["extrapolated"] = !t.bracketed;
+    // the lower bracket did not erode resolvably, at a resolution coarser than the threshold: the
+    // value is the onset of resolved erosion, between that run and the next
+    bool limited = false;
+    for (std::size_t i = 0; i + 1 < xs.size(); ++i)
+      if (zs[i] == 0 && zs[i + 1] > 0 && std::isfinite(t.value) && t.value >= xs[i] && t.value <= xs[i + 1])
+        limited = resolution[i] > threshold_rate_mm_per_hr;
+    j["resolution_limited"] = limited;
     return j;
   }
 
@@ -593,8 +611,11 @@ class NumericalEfaCase final : public CaseType {
     out["sample_grains"] = sample_grains_;
     out["sample_porosity"] = porosity_;
     out["d50_mm"] = 1e3 * grains_.d50();
-    out["critical_velocity"] = threshold_json(v, z);
-    out["critical_shear_stress"] = threshold_json(tau, z);
+    std::vector<double> res;
+    for (const auto& r : rs) res.push_back(r.rate.resolution_mm_per_hr);
+    out["critical_velocity"] = threshold_json(v, z, res);
+    out["critical_shear_stress"] = threshold_json(tau, z, res);
+    out["rate_method"] = rate_method_;
     {
       std::vector<double> tz, zz;
       for (std::size_t i = 0; i < z.size(); ++i)
@@ -615,6 +636,8 @@ class NumericalEfaCase final : public CaseType {
       j["resolution_mm_per_hr"] = r.rate.resolution_mm_per_hr;
       j["below_resolution"] = r.rate.below_resolution;
       j["window_s"] = std::vector<double>{r.rate.window_start_s, r.rate.window_end_s};
+      j["steady_window_rate_mm_per_hr"] = r.window_rate.rate_mm_per_hr;
+      j["steady_window_below_resolution"] = r.window_rate.below_resolution;
       j["surface_receded"] = r.rate.receded;
       j["receded_in_startup"] = r.rate.receded_in_startup;
       j["eroded_grains"] = r.eroded_grains;
@@ -632,21 +655,22 @@ class NumericalEfaCase final : public CaseType {
     out["runs"] = table;
     out["wall_time_s"] = wall;
     if (!ctx.out) return out;
-    write_csv(*ctx.out, "numerical_efa.csv",
-              {"velocity_m_per_s", "shear_stress_moody_pa", "shear_stress_bed_pa", "shear_stress_grain_pa",
-               "rate_mm_per_hr", "rate_uncertainty_mm_per_hr", "resolution_mm_per_hr", "status",
-               "eroded_grains", "eroded_mass_kg", "wall_time_s"},
-              [&](core::CsvWriter& w) {
-                for (const auto& r : rs)
-                  w.row_text({core::format_number(r.velocity), core::format_number(r.tau_moody),
-                              core::format_number(r.tau_bed), core::format_number(r.tau_grain),
-                              core::format_number(r.rate.rate_mm_per_hr),
-                              core::format_number(r.rate.uncertainty_mm_per_hr),
-                              core::format_number(r.rate.resolution_mm_per_hr),
-                              r.rate.below_resolution ? "below_resolution" : "measured",
-                              std::to_string(r.eroded_grains), core::format_number(r.eroded_mass),
-                              core::format_number(r.wall_time)});
-              });
+    write_csv(
+        *ctx.out, "numerical_efa.csv",
+        {"velocity_m_per_s", "shear_stress_moody_pa", "shear_stress_bed_pa", "shear_stress_grain_pa",
+         "rate_mm_per_hr", "rate_uncertainty_mm_per_hr", "resolution_mm_per_hr", "status", "eroded_grains",
+         "eroded_mass_kg", "steady_window_rate_mm_per_hr", "wall_time_s"},
+        [&](core::CsvWriter& w) {
+          for (const auto& r : rs)
+            w.row_text({core::format_number(r.velocity), core::format_number(r.tau_moody),
+                        core::format_number(r.tau_bed), core::format_number(r.tau_grain),
+                        core::format_number(r.rate.rate_mm_per_hr),
+                        core::format_number(r.rate.uncertainty_mm_per_hr),
+                        core::format_number(r.rate.resolution_mm_per_hr),
+                        r.rate.below_resolution ? "below_resolution" : "measured",
+                        std::to_string(r.eroded_grains), core::format_number(r.eroded_mass),
+                        core::format_number(r.window_rate.rate_mm_per_hr), core::format_number(r.wall_time)});
+        });
     // Incipient motion (Fig. 4-33): the fluid forces on the first departing grains at departure,
     // normalised F / (rho v^2 D50^2)
     write_csv(*ctx.out, "incipient_motion.csv",
@@ -739,6 +763,7 @@ class NumericalEfaCase final : public CaseType {
   double run_time_ = 0, startup_ = 0, dem_dt_ = 0, output_interval_ = 0;
   double target_porosity_ = 0.4, overfill_ = 1.3, settle_time_ = 0.5, water_viscosity_ = 1e-3;
   double porosity_ = 0, max_depth_d50_ = 1.0;
+  std::string rate_method_ = "run_mean";
   std::optional<double> deposition_friction_;
   std::size_t sample_grains_ = 0;
   std::optional<std::filesystem::path> checkpoint_in_, measured_file_;
@@ -773,6 +798,8 @@ void register_numerical_efa_case(CaseRegistry& r) {
       {"measured.file", "-", "none", "CSV", "a measured EF to overlay (rate_mm_per_hr with v and/or tau)"},
       {"erosion.lift_diameters", "-", "1", "> 0", "eroded: centre above the surface by this many D"},
       {"erosion.downstream_diameters", "-", "1", "> 0", "eroded: beyond the sample's edge by this many D"},
+      {"erosion.rate", "-", "\"run_mean\"", "run_mean|steady_window",
+       "the EF's rate: mass loss over the run, or the fit after startup_s"},
       {"erosion.max_depth_d50", "-", "1", "> 0",
        "the fit window ends where the surface receded this many D50"},
       {"fluid.turbulence", "-", "\"laminar\"", "a turbulence model", "k_epsilon is the dissertation's"}};

@@ -126,6 +126,38 @@ ErosionRate fit_erosion_rate(const std::vector<ErosionSample>& history, double t
   return r;
 }
 
+ErosionRate mean_erosion_rate(const std::vector<ErosionSample>& history, double porosity, double area_m2,
+                              double mean_grain_volume_m3, double max_depth_m) {
+  ErosionRate r;
+  if (history.size() < 2 || !(area_m2 > 0) || !(porosity < 1)) return r;
+  const double bulk = (1 - porosity) * area_m2;
+  std::size_t end = history.size() - 1;
+  for (std::size_t i = 0; i < history.size(); ++i)
+    if (history[i].eroded_volume_m3 / bulk > max_depth_m) {
+      end = i;
+      r.receded = true;
+      break;
+    }
+  const auto& a = history.front();
+  const auto& b = history[end];
+  r.window_start_s = a.time_s;
+  r.window_end_s = b.time_s;
+  r.window_s = b.time_s - a.time_s;
+  if (!(r.window_s > 0)) return r;
+  const double to_mm_per_hr = 1e3 * seconds_per_hour;
+  r.grains_in_window = b.eroded_grains - a.eroded_grains;
+  r.resolution_mm_per_hr = mean_grain_volume_m3 / bulk / r.window_s * to_mm_per_hr;
+  if (r.grains_in_window == 0) {
+    r.below_resolution = true;
+    r.upper_bound_mm_per_hr = 1.84 * r.resolution_mm_per_hr;  // Gehrels (1986)
+    r.uncertainty_mm_per_hr = r.upper_bound_mm_per_hr;
+    return r;
+  }
+  r.rate_mm_per_hr = (b.eroded_volume_m3 - a.eroded_volume_m3) / bulk / r.window_s * to_mm_per_hr;
+  r.uncertainty_mm_per_hr = r.rate_mm_per_hr / std::sqrt(static_cast<double>(r.grains_in_window));
+  return r;
+}
+
 DepartureTracker::DepartureTracker(std::vector<std::int64_t> ids, std::size_t max_tracks,
                                    double departure_speed, int before, int after)
     : ids_(std::move(ids)),

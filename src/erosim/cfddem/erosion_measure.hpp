@@ -100,6 +100,15 @@ struct ErosionRate {
 ErosionRate fit_erosion_rate(const std::vector<ErosionSample>& history, double t_start, double porosity,
                              double area_m2, double mean_grain_volume_m3, double max_depth_m);
 
+/// The mean erosion rate of the run, the dissertation's (§4.2.3: "after running each step, the mass
+/// loss is converted to mm/hour"): the eroded depth at the end over the run time, zdot =
+/// V / ((1 - n) A T). A stationary sample armours - its loosest surface grains go first and the
+/// rate decays - so the run mean, not a late window, is what an EFA step of that length measures.
+/// The run ends early where the surface has receded by `max_depth_m` (see fit_erosion_rate).
+/// Resolution, uncertainty and the below-resolution bound as for the fit, over [0, T].
+ErosionRate mean_erosion_rate(const std::vector<ErosionSample>& history, double porosity, double area_m2,
+                              double mean_grain_volume_m3, double max_depth_m);
+
 /// Incipient motion (dissertation §4.3, Fig. 4-33): the first grains of a set (the sample's surface
 /// layer) to depart, a grain departing when its streamwise velocity first exceeds `departure_speed`
 /// (0.1 m/s, §4.3.1). Each step the tracker keeps the last `before` positions of every watched grain
