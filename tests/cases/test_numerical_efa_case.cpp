@@ -164,9 +164,14 @@ TEST(NumericalEfaCase, VelocitiesInChildProcessesMatchTheSerialRuns) {
   ASSERT_EQ(serial.cli.code, 0) << serial.cli.err;
   const fs::path ref = erosim::test::process_scratch_dir("erosim_nefa_serial", true) / "summary.json";
   fs::copy_file(serial.out / "summary.json", ref, fs::copy_options::overwrite_existing);
+  const fs::path ref_im = ref.parent_path() / "incipient_motion.csv";
+  fs::copy_file(serial.out / "incipient_motion.csv", ref_im, fs::copy_options::overwrite_existing);
   const auto parallel = run_case(tiny("jobs = 2\n"), "--threads 2");
   ASSERT_EQ(parallel.cli.code, 0) << parallel.cli.err;
   EXPECT_TRUE(fs::exists(parallel.out / "velocities" / "v02" / "summary.json"));
+  EXPECT_TRUE(fs::exists(parallel.out / "velocities" / "v02" / "erosion_history_v01.csv"));
+  // the departures of every child in the parent's table, as in the serial run's
+  EXPECT_EQ(slurp(parallel.out / "incipient_motion.csv"), slurp(ref_im));
   auto a = erosim::core::Json::parse(slurp(ref));
   auto b = erosim::core::Json::parse(slurp(parallel.out / "summary.json"));
   auto ra = a["runs"].as_array(), rb = b["runs"].as_array();

@@ -297,6 +297,17 @@ class NumericalEfaCase final : public CaseType {
     for (int k = 0; k < static_cast<int>(cfddem::CouplingPhase::count); ++k)
       r.timers.seconds[static_cast<std::size_t>(k)] =
           prof[std::string(cfddem::phase_name(static_cast<cfddem::CouplingPhase>(k))) + "_s"].as_double();
+    // the child's first departures (their tracks stay in its folder)
+    const auto im = core::CsvTable::read(dir / "incipient_motion.csv");
+    for (std::size_t i = 0; i < im.rows(); ++i) {
+      cfddem::DepartureTracker::Track tr;
+      tr.id = static_cast<std::int64_t>(im.column("grain_id")[i]);
+      tr.departure_time = im.column("departure_time_s")[i];
+      tr.diameter = im.column("diameter_m")[i];
+      tr.drag_at_departure.x = im.column("drag_x_n")[i];
+      tr.force_at_departure.z = im.column("lift_z_n")[i];
+      r.departures.push_back(tr);
+    }
     const auto t = core::CsvTable::read(dir / "erosion_history_v01.csv");
     const double bulk = (1 - porosity_) * bed_.area();
     for (std::size_t i = 0; i < t.rows(); ++i)
