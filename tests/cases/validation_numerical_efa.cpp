@@ -1,0 +1,38 @@
+// The numerical EFA against the dissertation (issue 13; docs/validation.md §9 "Numerical EFA"):
+// the 5 mm sand of Table 5-1, cases/numerical_efa/sand_5mm.toml as shipped (eight velocities of
+// 2 s, the velocities two at a time in child processes), against §5.1.2: v_c = 0.75 m/s (within
+// 20 %) and tau_c = 5.1 Pa (within 30 %, issue 13's tolerances). About 10 minutes on 2 idle cores
+// (bench/numerical_efa.sh), longer on a loaded machine. The record: docs/validation.md §9
+// "Numerical EFA: the 5 mm sand of Table 5-1".
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "cli_test_util.hpp"
+#include "erosim/core/json.hpp"
+
+namespace fs = std::filesystem;
+using erosim::test::q;
+using erosim::test::run_erosim;
+using erosim::test::slurp;
+using erosim::test::test_scratch_dir;
+
+TEST(ValidationNumericalEfa, Sand5mmCriticalVelocityAndShearOfTable51) {
+  const fs::path out = test_scratch_dir("erosim_validation_nefa") / "sand_5mm";
+  const std::string cases = std::string(EROSIM_SOURCE_DIR) + "/cases/numerical_efa/";
+  const auto r = run_erosim("run " + q(cases + "sand_5mm.toml") + " -o " + q(out) +
+                            " --threads 2 --no-plots --set numerical_efa.jobs=2 --set output.vtk=false");
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto s = erosim::core::Json::parse(slurp(out / "summary.json"));
+  const double vc = s["critical_velocity"]["value"].as_double();
+  const double tc = s["critical_shear_stress"]["value"].as_double();
+  std::printf("5 mm sand: v_c %.3g m/s (%s), tau_c %.3g Pa, category %s, porosity %.3f\n", vc,
+              s["critical_velocity"]["method"].as_string().c_str(), tc, s["category"].as_string().c_str(),
+              s["sample_porosity"].as_double());
+  // §5.1.2: v_c 0.75 m/s within 20 %, tau_c 5.1 Pa within 30 % (issue 13's tolerances)
+  EXPECT_NEAR(vc / 0.75, 1.0, 0.20) << "v_c " << vc << " m/s";
+  EXPECT_NEAR(tc / 5.1, 1.0, 0.30) << "tau_c " << tc << " Pa";
+  // the rate of one grain in 2 s is far above 0.1 mm/hr: the value is the onset, and says so
+  EXPECT_TRUE(s["critical_velocity"]["resolution_limited"].as_bool());
+}
