@@ -182,6 +182,68 @@ double coordination_number_in_box(const Simulation& sim, const Vec3& lo, const V
   return n ? sum / static_cast<double>(n) : 0.0;
 }
 
+std::vector<double> sample_diameters_for_volume(const MassInverseCdf& inverse_cdf, double solid_volume,
+                                                std::uint64_t seed, int bins) {
+  if (!(solid_volume > 0)) return {};
+  auto volume = [](const std::vector<double>& d) {
+    double v = 0;
+    for (double x : d) v += std::numbers::pi / 6 * x * x * x;
+    return v;
+  };
+  std::size_t n = 2000;
+  for (int pass = 0; pass < 3; ++pass) {
+    const auto trial = sample_diameters_by_mass(inverse_cdf, n, seed, bins);
+    const double mean = volume(trial) / static_cast<double>(trial.size());
+    const auto want = static_cast<std::size_t>(std::max(1.0, std::round(solid_volume / mean)));
+    if (want == n) return trial;
+    n = want;
+  }
+  return sample_diameters_by_mass(inverse_cdf, n, seed, bins);
+}
+
+std::vector<PackedLayer> pack_layers(Simulation& sim, const std::vector<PackLayer>& layers,
+                                     const std::function<Region(double z_lo, double z_hi)>& region_of,
+                                     double floor_z, double cloud_fraction, std::uint64_t seed,
+                                     const SettleCriteria& criteria) {
+  std::vector<PackedLayer> out;
+  double top = floor_z;
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    const PackLayer& L = layers[k];
+    PackedLayer r;
+    r.z_bottom = top;
+    if (L.radii.empty()) {
+      r.z_top = top;
+      out.push_back(r);
+      continue;
+    }
+    double rmax = 0, vs = 0;
+    for (double x : L.radii) rmax = std::max(rmax, x), vs += 4.0 / 3.0 * std::numbers::pi * x * x * x;
+    const Region probe = region_of(0, 1);
+    const double area = probe.volume();  // per metre of height
+    const double z0 = top + (k == 0 ? 0.0 : 2 * rmax);
+    const double h = vs / (cloud_fraction * area) + 2 * rmax;
+    r.first_id = sim.particles().next_id();
+    r.placed = insert_without_overlap(sim, region_of(z0, z0 + h), L.radii, L.material, L.density,
+                                      seed + 7919 * k, 1e-6);
+    r.end_id = sim.particles().next_id();
+    if (!sim.is_set_up())
+      sim.setup();
+    else
+      sim.invalidate_neighbours();
+    r.settled = settle(sim, criteria);
+    // the settled top of this layer: the 99th percentile of its grains' tops
+    std::vector<double> z;
+    const Particles& p = sim.particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.id[i] >= r.first_id && p.id[i] < r.end_id) z.push_back(p.x[i].z + p.radius[i]);
+    std::sort(z.begin(), z.end());
+    r.z_top = z.empty() ? top : z[static_cast<std::size_t>(0.99 * static_cast<double>(z.size() - 1))];
+    top = std::max(top, r.z_top);
+    out.push_back(r);
+  }
+  return out;
+}
+
 SettleResult settle(Simulation& sim, const SettleCriteria& c,
                     const std::function<void(const SettleResult&)>& on_check) {
   SettleResult r;

@@ -37,6 +37,13 @@ using MassInverseCdf = std::function<double(double u)>;
 std::vector<double> sample_diameters_by_mass(const MassInverseCdf& inverse_cdf, std::size_t count,
                                              std::uint64_t seed, int bins = 200);
 
+/// Diameters, largest first, of grains graded as `inverse_cdf` says whose solid volume is
+/// `solid_volume` (m^3) to within about one grain: the count is found from the mean grain volume
+/// of a trial sample (sample_diameters_by_mass), then corrected once. Used to fill a layer of
+/// volume V at a target porosity n: solid_volume = (1 - n) V.
+std::vector<double> sample_diameters_for_volume(const MassInverseCdf& inverse_cdf, double solid_volume,
+                                                std::uint64_t seed, int bins = 200);
+
 /// Random sequential addition of spheres (radii in the order given) into `region`, avoiding each
 /// other and the existing particles of `sim`, at least `gap` apart. Adds them to sim.particles()
 /// with `material` and `density`; returns how many were placed (stops at the first sphere that
@@ -77,5 +84,31 @@ struct SettleResult {
 /// Step until the kinetic-energy criterion holds (or max_time). `on_check` is called at each check.
 SettleResult settle(Simulation& sim, const SettleCriteria& c,
                     const std::function<void(const SettleResult&)>& on_check = {});
+
+/// One layer of a layered packing: its grains (radii), material and density, and the thickness it
+/// is meant to fill (m; the cloud the grains rain from is sized from their solid volume).
+struct PackLayer {
+  std::vector<double> radii;
+  int material = 0;
+  double density = 0;
+};
+/// What pack_layers did with one layer.
+struct PackedLayer {
+  std::size_t placed = 0;  ///< grains inserted (fewer than asked when the cloud was too full)
+  double z_bottom = 0;     ///< m: the bed top before this layer (the first: `floor_z`)
+  double z_top = 0;        ///< m: the 99th percentile of z_i + r_i of this layer's grains after settling
+  SettleResult settled;
+  std::int64_t first_id = 0, end_id = 0;  ///< ids [first_id, end_id) of this layer's grains
+};
+/// Layered packing by sequential deposition (e.g. fines over coarse for contact erosion): layer k
+/// is inserted without overlap into a loose cloud of solid fraction `cloud_fraction` that starts
+/// one largest grain above the settled top of the layers below (the first at `floor_z`), then
+/// settled under gravity with `criteria`. `region_of(z_lo, z_hi)` gives the container's plan
+/// shape over that height (a box or a cylinder). The cloud must fit below the domain top. `sim`
+/// is set up (Simulation::setup) after the first layer's insertion if it was not yet.
+std::vector<PackedLayer> pack_layers(Simulation& sim, const std::vector<PackLayer>& layers,
+                                     const std::function<Region(double z_lo, double z_hi)>& region_of,
+                                     double floor_z, double cloud_fraction, std::uint64_t seed,
+                                     const SettleCriteria& criteria);
 
 }  // namespace erosim::dem

@@ -169,6 +169,10 @@ void Simulation::step() {
 void Simulation::initial_integrate() {
   const double dt = dt_, dtf = 0.5 * dt_;
   const long n = static_cast<long>(p_.size());
+  if (x_at_build_.size() != p_.size()) {  // particles added since the last build: rebuild anyway
+    x_at_build_.resize(p_.size(), Vec3{});
+    stale_ = true;
+  }
   Vec3* x = p_.x.data();
   Vec3* v = p_.v.data();
   Vec3* w = p_.w.data();
@@ -254,6 +258,29 @@ void Simulation::remove_escaped() {
   removed_ += gone;
   core::log_warning("{} particle(s) left the domain at t = {:.6g} s and were removed ({} in total)", gone,
                     time_, removed_);
+  compact_particles(keep);
+}
+
+void Simulation::remove_particles(const std::vector<char>& keep) {
+  if (keep.size() != p_.size())
+    throw std::invalid_argument(
+        fmt::format("remove_particles: {} flags for {} particles", keep.size(), p_.size()));
+  std::size_t gone = 0;
+  for (char k : keep) gone += !k;
+  if (gone == 0) return;
+  if (x_at_build_.size() == keep.size()) {  // the displacement reference follows its particles
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < keep.size(); ++i)
+      if (keep[i]) x_at_build_[k++] = x_at_build_[i];
+    x_at_build_.resize(k);
+  }
+  compact_particles(keep);
+  // (the next step rebuilds the neighbour list from the compacted one, as after an escape)
+  stale_ = true;
+}
+
+void Simulation::compact_particles(const std::vector<char>& keep) {
+  const std::size_t n = p_.size();
   // old index -> new index, to carry the contact history over
   std::vector<std::int64_t> map(n, -1);
   std::int64_t k = 0;

@@ -103,6 +103,7 @@ class Simulation {
   /// std::invalid_argument when the given time step exceeds the limit (and large steps are not
   /// allowed); the case layer turns that into an InputError.
   void setup();
+  bool is_set_up() const { return setup_done_; }
   void step();
   void run(std::int64_t n) {
     for (std::int64_t k = 0; k < n; ++k) step();
@@ -150,6 +151,11 @@ class Simulation {
   /// checks the file it is given before the run starts, restore() checks the rest.
   static bool is_checkpoint(std::string_view head);
 
+  /// Remove the particles whose keep[i] is false (a sink, dem/sink.hpp), carrying the contact
+  /// history of the others over; the neighbour list is rebuilt on the next step. Not counted in
+  /// removed_particles() (that counts escapes from the domain). Call between steps.
+  void remove_particles(const std::vector<char>& keep);
+
   /// Positions moved outside the engine (insertion, restart): rebuild on the next step.
   void invalidate_neighbours() { stale_ = true; }
   /// Change the Verlet skin (m, > 0) of a set-up or restored run: the list is rebuilt with it on the
@@ -173,6 +179,7 @@ class Simulation {
   void wall_forces_and_reduce(bool and_final_integrate = false, bool with_range_hook = false);
   void final_integrate();
   void remove_escaped();
+  void compact_particles(const std::vector<char>& keep);
   Vec3 min_image(Vec3 d) const;
 
   MaterialTable materials_;

@@ -15,6 +15,13 @@ Wall Wall::plane(Vec3 p, Vec3 n, int mat) {
   return w;
 }
 
+Wall Wall::screen(Vec3 p, Vec3 n, double aperture, int mat) {
+  if (!(aperture > 0)) throw std::invalid_argument("screen aperture must be > 0");
+  Wall w = plane(p, n, mat);
+  w.aperture = aperture;
+  return w;
+}
+
 Wall Wall::cylinder(Vec3 p, Vec3 axis, double r, double s0, double s1, bool inside, int mat) {
   const double l = norm(axis);
   if (!(l > 0)) throw std::invalid_argument("wall cylinder axis must be non-zero");

@@ -3,6 +3,11 @@
 // (STL; one contact per particle and mesh, at the nearest point), each with a prescribed
 // translational velocity (a piston). A wall contact uses the particle-wall form of the contact law:
 // R* = R, M* = m (dissertation §2.7.7).
+//
+// A wall with an aperture > 0 is a screen (a permeameter's mesh, issue 14): it touches only grains
+// whose diameter exceeds the aperture; finer grains pass through it as if it were not there. This
+// is the size-exclusion idealisation of a square mesh (a grain passes when d <= the opening), not
+// a resolved mesh geometry.
 #include <limits>
 #include <memory>
 #include <string>
@@ -24,12 +29,16 @@ struct Wall {
   bool inside = true;  ///< cylinder: particles inside the tube (a container) or outside (a pile)
   Vec3 velocity;       ///< prescribed translation (m/s)
   int material = 0;
+  /// Screen: grains of diameter <= aperture (m) pass without contact; 0: a solid wall.
+  double aperture = 0;
 
   std::shared_ptr<const TriangleMesh> mesh;  ///< mesh: triangles at t = 0 (they move with `point`)
 
   Vec3 force;  ///< force the particles exert on the wall, last step (N)
 
   static Wall plane(Vec3 p, Vec3 n, int mat = 0);
+  /// A plane screen: holds grains larger than `aperture` (m, > 0), lets the others through.
+  static Wall screen(Vec3 p, Vec3 n, double aperture, int mat = 0);
   static Wall cylinder(Vec3 p, Vec3 axis, double r, double s0, double s1, bool inside, int mat = 0);
   /// A triangulated surface; `point` starts at the origin and carries the translation.
   static Wall triangles(TriangleMesh m, int mat = 0);
@@ -40,6 +49,7 @@ struct Wall {
 /// from the wall to the sphere, delta = r - distance (negative inside the reach).
 inline bool wall_overlap(const Wall& w, const Vec3& p, const Vec3& x, double r, double reach, Vec3& n,
                          double& delta) {
+  if (w.aperture > 0 && 2 * r <= w.aperture) return false;  // a screen lets the grain through
   if (w.type == Wall::Type::plane) {
     const double d = dot(x - p, w.normal);
     if (d >= r + reach) return false;
