@@ -40,18 +40,8 @@ struct Region {
   Vec3 lo, hi;
 };
 
-/// Piecewise-linear history (time_s and a value: pressure_pa or velocity_m_per_s), held constant
-/// beyond its ends.
-struct PressureHistory {
-  std::vector<double> t, p;
-  double at(double time) const {
-    if (time <= t.front()) return p.front();
-    if (time >= t.back()) return p.back();
-    const auto k = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), time) - t.begin());
-    const double a = (time - t[k - 1]) / (t[k] - t[k - 1]);
-    return p[k - 1] + a * (p[k] - p[k - 1]);
-  }
-};
+/// time_s and a value (pressure_pa or velocity_m_per_s), cases/coupled_setup.hpp
+using PressureHistory = TimeSeries;
 
 class CfdDemCase final : public CaseType {
  public:
@@ -109,7 +99,7 @@ class CfdDemCase final : public CaseType {
     // superficial velocity (the largest of a history) and the column width.
     double u_ref = std::abs(inlet_velocity_);
     if (velocity_history_)
-      for (double u : velocity_history_->p) u_ref = std::max(u_ref, std::abs(u));
+      for (double u : velocity_history_->value) u_ref = std::max(u_ref, std::abs(u));
     read_coupled_turbulence(settings_, root, rig_->width(), u_ref);
 
     // every [[material]] (the grains are of [particles] material, the walls of the first) and the

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "erosim/cfd/turbulence.hpp"
 #include "erosim/core/registry.hpp"
 #include "erosim/dem/packing.hpp"
@@ -182,6 +184,14 @@ void read_coupled_turbulence(cfddem::CoupledSettings& s, const core::Section& ro
   s.turbulence_velocity = reference_velocity > 0
                               ? f.get_positive_or("turbulence_velocity_m_per_s", reference_velocity)
                               : f.get_positive("turbulence_velocity_m_per_s");  // pressure inlet or no flow
+}
+
+double TimeSeries::at(double time) const {
+  if (time <= t.front()) return value.front();
+  if (time >= t.back()) return value.back();
+  const auto k = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), time) - t.begin());
+  const double a = (time - t[k - 1]) / (t[k] - t[k - 1]);
+  return value[k - 1] + a * (value[k] - value[k - 1]);
 }
 
 }  // namespace erosim::cases

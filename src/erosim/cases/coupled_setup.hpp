@@ -72,6 +72,13 @@ void finish_void_fraction(cfddem::CoupledSettings& s, const core::Section& root,
 void read_coupled_turbulence(cfddem::CoupledSettings& s, const core::Section& root, double width,
                              double reference_velocity);
 
+/// A piecewise-linear history: values at strictly increasing times, held constant beyond its ends
+/// (an inlet's pressure or velocity against time).
+struct TimeSeries {
+  std::vector<double> t, value;
+  double at(double time) const;
+};
+
 /// Run `check`, a check of a library that names only the key path in its InputError: rethrown
 /// located in `s` (the case file and line, or the --set), so that the message names the file too.
 template <class F>

@@ -204,7 +204,7 @@ std::vector<double> sample_diameters_for_volume(const MassInverseCdf& inverse_cd
 std::vector<PackedLayer> pack_layers(Simulation& sim, const std::vector<PackLayer>& layers,
                                      const std::function<Region(double z_lo, double z_hi)>& region_of,
                                      double floor_z, double cloud_fraction, std::uint64_t seed,
-                                     const SettleCriteria& criteria) {
+                                     const SettleCriteria& criteria, Sink* sink) {
   std::vector<PackedLayer> out;
   double top = floor_z;
   for (std::size_t k = 0; k < layers.size(); ++k) {
@@ -230,7 +230,9 @@ std::vector<PackedLayer> pack_layers(Simulation& sim, const std::vector<PackLaye
       sim.setup();
     else
       sim.invalidate_neighbours();
-    r.settled = settle(sim, criteria);
+    r.settled = settle(sim, criteria, [&](const SettleResult&) {
+      if (sink) sink->apply(sim);
+    });
     // the settled top of this layer: the 99th percentile of its grains' tops
     std::vector<double> z;
     const Particles& p = sim.particles();

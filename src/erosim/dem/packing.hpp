@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "erosim/dem/simulation.hpp"
+#include "erosim/dem/sink.hpp"
 
 namespace erosim::dem {
 
@@ -105,10 +106,12 @@ struct PackedLayer {
 /// one largest grain above the settled top of the layers below (the first at `floor_z`), then
 /// settled under gravity with `criteria`. `region_of(z_lo, z_hi)` gives the container's plan
 /// shape over that height (a box or a cylinder). The cloud must fit below the domain top. `sim`
-/// is set up (Simulation::setup) after the first layer's insertion if it was not yet.
+/// is set up (Simulation::setup) after the first layer's insertion if it was not yet. With a
+/// `sink`, grains that fall below its level while settling (through a screen) are taken at each
+/// settling check.
 std::vector<PackedLayer> pack_layers(Simulation& sim, const std::vector<PackLayer>& layers,
                                      const std::function<Region(double z_lo, double z_hi)>& region_of,
                                      double floor_z, double cloud_fraction, std::uint64_t seed,
-                                     const SettleCriteria& criteria);
+                                     const SettleCriteria& criteria, Sink* sink = nullptr);
 
 }  // namespace erosim::dem

@@ -12,7 +12,8 @@
   X(bet)
 #define EROSIM_COUPLED_RIGS(X) \
   X(column)                    \
-  X(efa_channel)
+  X(efa_channel)                \
+  X(permeameter)
 // clang-format on
 
 namespace erosim::rigs {

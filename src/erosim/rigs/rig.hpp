@@ -10,8 +10,8 @@
 // Two kinds of rig, each with its registry:
 //   FlowRig     steady RANS in a test geometry (case types `flow` and `scour`; registry "flow
 //               rig"): pipe, channel, efa, efa3d, het, jet, bet;
-//   CoupledRig  a CFD-DEM apparatus (case type `cfddem`; registry "coupled rig"): the column (box or
-//               cylinder).
+//   CoupledRig  a CFD-DEM apparatus (case types `cfddem` and `permeameter`; registry "coupled
+//               rig"): the column (box or cylinder), the permeameter (a SeepageRig).
 //
 // Adding a rig (docs/developing.md "Adding a rig"): one source file with the class and its
 // register function, and one line in rigs/register.cpp.
@@ -184,6 +184,22 @@ class CoupledRig : public Rig {
   /// The region loose grains are inserted into, up to `height` (m); reads its keys (the
   /// cylinder's insert_radius_m) from [particles].
   virtual dem::Region insertion_region(const core::Section& particles, double height) const = 0;
+};
+
+/// A seepage cell (case type `permeameter`): a vertical cylinder with the sample resting on a
+/// screen at screen_level(), fluid driven through it between the top and bottom patches, and a
+/// sink below the screen that takes the grains which passed it.
+class SeepageRig : public CoupledRig {
+ public:
+  virtual double diameter() const = 0;           ///< m
+  virtual double screen_level() const = 0;       ///< z of the screen (m)
+  virtual double screen_aperture() const = 0;    ///< m: grains of d <= this pass
+  virtual double sample_height() const = 0;      ///< m: the room for the sample above the screen
+  virtual double sink_level() const = 0;         ///< z below which passed grains are taken (m)
+  virtual std::string top_patch() const = 0;     ///< the fluid patch on top (prescribed pressure)
+  virtual std::string bottom_patch() const = 0;  ///< below the screen (the outflow, p = 0)
+  virtual int layers() const = 0;                ///< equal cell layers from z = 0 to height()
+  double area() const { return 0.25 * 3.14159265358979323846 * diameter() * diameter(); }
 };
 
 /// The factory reads the case file's root (the column: its [mesh] table).
