@@ -33,8 +33,8 @@ PermeameterGeometry read_permeameter(const core::Section& root) {
   auto& c = p.column;
   c.shape = cfddem::ColumnGeometry::Shape::cylinder;
   // Defaults: the dimensions docs/guide/permeameter.md derives from the dissertation's grain
-  // counts and its eq. 5-2 gradient (D = 0.15 m, L = 0.2 m), not its stated 5 x 11.8 cm.
-  c.diameter = g.get_positive_or("diameter_m", 0.15);
+  // counts and its eq. 5-2 gradient (D = 0.16 m, L = 0.2 m), not its stated 5 x 11.8 cm.
+  c.diameter = g.get_positive_or("diameter_m", 0.16);
   p.sample = g.get_positive_or("sample_height_m", 0.2);
   p.aperture = g.get_positive("screen_aperture_m");
   p.drain = g.get_positive_or("drain_height_m", 3 * p.aperture);
@@ -116,7 +116,7 @@ void register_permeameter_rig(CoupledRigRegistry& r) {
        .doc = "seepage permeameter: a vertical cylinder (O-grid) with the sample on a screen that holds "
               "grains larger than its aperture, a drain below it with the sink, headwater above",
        .params =
-           {{"geometry.diameter_m", "m", "0.15", "> 0", "cylinder diameter"},
+           {{"geometry.diameter_m", "m", "0.16", "> 0", "cylinder diameter"},
             {"geometry.sample_height_m", "m", "0.2", "> 0", "room for the sample above the screen (L)"},
             {"geometry.screen_aperture_m", "m", "", "> 0, < D/2", "screen opening: grains of d <= it pass"},
             {"geometry.drain_height_m", "m", "3 x aperture", "> sink depth", "clear water below the screen"},
