@@ -49,18 +49,11 @@ class CfdDemCase final : public CaseType {
     const core::Section c = root.section("cfddem");
     // [fluid], [gravity], [coupling], [void_fraction] (cases/coupled_setup.hpp)
     settings_ = read_coupled_settings(root);
-    end_time_ = c.get_positive("end_time_s");
-    settings_.fluid_time_step = c.get_positive("fluid_time_step_s");
-    // A fluid step longer than the run would overshoot the end time by a whole step.
-    if (settings_.fluid_time_step > end_time_)
-      throw c.error("fluid_time_step_s", fmt::format("{} s", settings_.fluid_time_step),
-                    fmt::format("a fluid step no longer than end_time_s = {} s", end_time_));
-    dem_dt_ = c.get_positive("dem_time_step_s");
-    output_interval_ = c.get_positive_or("output_interval_s", end_time_ / 20);
-    // The coupling interval: a whole number of DEM steps per fluid step (error with the nearest).
-    substeps_ = located(c, [&] {
-      return cfddem::coupling_substeps(settings_.fluid_time_step, dem_dt_, c.key_path("dem_time_step_s"));
-    });
+    const CoupledTimes times = read_coupled_times(c, settings_, 20);
+    end_time_ = times.end_time;
+    dem_dt_ = times.dem_step;
+    output_interval_ = times.output_interval;
+    substeps_ = times.substeps;
 
     const core::Section v = root.section_or_empty("void_fraction");
     auto& vo = settings_.void_fraction;

@@ -186,6 +186,23 @@ void read_coupled_turbulence(cfddem::CoupledSettings& s, const core::Section& ro
                               : f.get_positive("turbulence_velocity_m_per_s");  // pressure inlet or no flow
 }
 
+CoupledTimes read_coupled_times(const core::Section& c, cfddem::CoupledSettings& s, int default_outputs) {
+  CoupledTimes t;
+  t.end_time = c.get_positive("end_time_s");
+  s.fluid_time_step = c.get_positive("fluid_time_step_s");
+  // A fluid step longer than the run would overshoot the end time by a whole step.
+  if (s.fluid_time_step > t.end_time)
+    throw c.error("fluid_time_step_s", fmt::format("{} s", s.fluid_time_step),
+                  fmt::format("a fluid step no longer than end_time_s = {} s", t.end_time));
+  t.dem_step = c.get_positive("dem_time_step_s");
+  t.output_interval = c.get_positive_or("output_interval_s", t.end_time / default_outputs);
+  // The coupling interval: a whole number of DEM steps per fluid step (error with the nearest).
+  t.substeps = located(c, [&] {
+    return cfddem::coupling_substeps(s.fluid_time_step, t.dem_step, c.key_path("dem_time_step_s"));
+  });
+  return t;
+}
+
 double TimeSeries::at(double time) const {
   if (time <= t.front()) return value.front();
   if (time >= t.back()) return value.back();

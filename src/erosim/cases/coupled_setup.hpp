@@ -72,6 +72,16 @@ void finish_void_fraction(cfddem::CoupledSettings& s, const core::Section& root,
 void read_coupled_turbulence(cfddem::CoupledSettings& s, const core::Section& root, double width,
                              double reference_velocity);
 
+/// The times of a coupled case's own table `c` ([cfddem], [permeameter]): end_time_s,
+/// fluid_time_step_s (into s.fluid_time_step; no longer than the run), dem_time_step_s (a whole
+/// number of DEM steps per fluid step, else an InputError with the nearest), output_interval_s
+/// (default end_time_s / default_outputs).
+struct CoupledTimes {
+  double end_time = 0, dem_step = 0, output_interval = 0;
+  int substeps = 1;
+};
+CoupledTimes read_coupled_times(const core::Section& c, cfddem::CoupledSettings& s, int default_outputs);
+
 /// A piecewise-linear history: values at strictly increasing times, held constant beyond its ends
 /// (an inlet's pressure or velocity against time).
 struct TimeSeries {

@@ -51,28 +51,15 @@ struct LayerInput {
   std::string key;                 ///< "layer[1]" for messages
 };
 
-/// The Rayleigh time of a grain of radius r of material m (dissertation eq. 2-60):
-/// T_R = pi r sqrt(rho / G) / (0.1631 nu + 0.8766), G = E / (2 (1 + nu)).
-double rayleigh_time(const dem::Material& m, double r) {
-  const double g = m.youngs_modulus / (2 * (1 + m.poisson_ratio));
-  return std::numbers::pi * r * std::sqrt(m.density / g) / (0.1631 * m.poisson_ratio + 0.8766);
-}
-
 class PermeameterCase final : public CaseType {
  public:
   void configure(const core::Section& root) override {
     const core::Section c = root.section("permeameter");
     settings_ = read_coupled_settings(root);
-    end_time_ = c.get_positive("end_time_s");
-    settings_.fluid_time_step = c.get_positive("fluid_time_step_s");
-    if (settings_.fluid_time_step > end_time_)
-      throw c.error("fluid_time_step_s", fmt::format("{} s", settings_.fluid_time_step),
-                    fmt::format("a fluid step no longer than end_time_s = {} s", end_time_));
-    dem_dt_ = c.get_positive("dem_time_step_s");
-    located(c, [&] {
-      return cfddem::coupling_substeps(settings_.fluid_time_step, dem_dt_, c.key_path("dem_time_step_s"));
-    });
-    output_interval_ = c.get_positive_or("output_interval_s", end_time_ / 30);
+    const CoupledTimes times = read_coupled_times(c, settings_, 30);
+    end_time_ = times.end_time;
+    dem_dt_ = times.dem_step;
+    output_interval_ = times.output_interval;
     basis_ = c.get_choice_or("loss_basis", {"fines", "sample"}, "fines");
     // the dissertation's thresholds: 1 % of the fines for contact erosion (§5.3.2, Fig. 5-56), 2 % of
     // the sample for suffusion (§5.3.3, Fig. 5-66)
@@ -134,7 +121,7 @@ class PermeameterCase final : public CaseType {
 
     // the DEM step against the smallest grain's Rayleigh time (SPEC §7: <= 20 %)
     for (int m = 0; m < materials_.size(); ++m) {
-      const double limit = 0.2 * rayleigh_time(materials_[m], 0.5 * dmin);
+      const double limit = 0.2 * dem::rayleigh_time(materials_[m], 0.5 * dmin);
       bool used = false;
       for (const auto& L : layers_) used = used || L.grains.material == m;
       if (used && dem_dt_ > limit)
@@ -260,13 +247,17 @@ class PermeameterCase final : public CaseType {
     for (std::size_t k = 0; k < packed.size(); ++k) {
       const double lo = packed[k].z_bottom, hi = packed[k].z_top;
       const double m = std::min(layers_[k].grains.max_diameter(), 0.25 * (hi - lo));
-      const double n = cfddem::slice_porosity(p0, radius, lo + m, hi - m);
+      // over the layer's bounds (what the fluid crosses, with the looser ends at the screen, the
+      // interface and the top), and in its interior (one largest grain in from each bound)
+      const double n = cfddem::slice_porosity(p0, radius, lo, hi);
+      const double n_in = cfddem::slice_porosity(p0, radius, lo + m, hi - m);
       const double d32 = cfddem::sauter_diameter(p0, lo, hi);
       layer_props.push_back({n, d32, hi - lo});
       core::Json j = core::Json::object();
       j["grains_placed"] = packed[k].placed;
       j["target_porosity"] = layers_[k].porosity ? core::Json(*layers_[k].porosity) : core::Json();
       j["porosity"] = n;
+      j["interior_porosity"] = n_in;
       j["bottom_m"] = lo;
       j["top_m"] = hi;
       j["thickness_m"] = hi - lo;
@@ -426,6 +417,10 @@ class PermeameterCase final : public CaseType {
       r["ergun_pressure_drop_pa"] = dp_ergun;
       r["pressure_drop_over_ergun"] = last.dp / dp_ergun;
       r["kozeny_carman_permeability_m2"] = k_kc;
+      // Kozeny-Carman is Darcy's regime: Re = rho v d32 / (mu (1 - n)) well below 10 (Ergun 1952)
+      const auto& [n0, d0, t0] = layer_props.front();
+      (void)t0;
+      r["particle_reynolds_number"] = rho * last.v * d0 / (mu * (1 - n0));
       r["permeability_over_kozeny_carman"] = last.k / k_kc;
     }
     const auto criteria = criteria_rows(stable);

@@ -1,5 +1,6 @@
 #pragma once
 // Materials and the per-material-pair contact coefficients (dissertation §2.7.7, eqs. 2-56..2-59).
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,13 @@ struct Material {
 
   double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
 };
+
+/// The Rayleigh time of a sphere of radius r (m) of material m (Li, Xu & Thornton 2005, Powder
+/// Technol. 160:219): T_R = pi r sqrt(rho / G) / (0.1631 nu + 0.8766).
+inline double rayleigh_time(const Material& m, double r) {
+  return 3.14159265358979323846 * r * std::sqrt(m.density / m.shear_modulus()) /
+         (0.1631 * m.poisson_ratio + 0.8766);
+}
 
 /// Values a [[material_pair]] table may set for one pair (unset = from the two materials).
 struct PairOverride {

@@ -65,13 +65,10 @@ Simulation::Simulation(MaterialTable materials, Settings settings)
 }
 
 double Simulation::rayleigh_time() const {
-  // Li, Xu & Thornton (2005), Powder Technol. 160:219: T_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766)
+  // the smallest over the particles (dem/material.hpp rayleigh_time)
   double tr = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < p_.size(); ++i) {
-    const Material& m = materials_[p_.material[i]];
-    const double t = std::numbers::pi * p_.radius[i] * std::sqrt(m.density / m.shear_modulus()) /
-                     (0.1631 * m.poisson_ratio + 0.8766);
-    tr = std::min(tr, t);
+    tr = std::min(tr, dem::rayleigh_time(materials_[p_.material[i]], p_.radius[i]));
   }
   return tr;
 }
