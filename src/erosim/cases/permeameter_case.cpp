@@ -117,6 +117,7 @@ class PermeameterCase final : public CaseType {
     settle_.min_time = std::min(0.05, settle_.max_time);
     cloud_fraction_ = smp.get_in_range_or("cloud_fraction", 0.01, 0.4, 0.3);
     closed_base_ = smp.get_bool_or("closed_base_while_packing", true);
+    if (smp.has("deposition_friction")) deposition_friction_ = smp.get_non_negative("deposition_friction");
     seed_ = static_cast<std::uint64_t>(smp.get_int_in_range_or("seed", 0, std::int64_t{1} << 62, 1));
 
     // the DEM step against the smallest grain's Rayleigh time (SPEC §7: <= 20 %)
@@ -192,6 +193,17 @@ class PermeameterCase final : public CaseType {
       apertures.push_back(w.aperture);
       if (closed_base_) w.aperture = 0;
     }
+    // Denser packings: the layers deposited with a lower friction (`pack`'s deposition_friction),
+    // then settled again with the materials' own.
+    if (deposition_friction_) {
+      dem::MaterialTable dep;
+      for (int k = 0; k < materials_.size(); ++k) {
+        dem::Material m = materials_[k];
+        m.friction = *deposition_friction_;
+        dep.add(m);
+      }
+      sim.set_materials(dep);
+    }
     dem::Sink packing_sink(rig_->sink_level());
     try {
       packed = dem::pack_layers(
@@ -203,6 +215,10 @@ class PermeameterCase final : public CaseType {
     } catch (const std::invalid_argument& e) {
       throw core::InputError({.key = "permeameter.dem_time_step_s"}, e.what(),
                              "a DEM step within the stability limit");
+    }
+    if (deposition_friction_) {
+      sim.set_materials(materials_);
+      dem::settle(sim, settle_, [&](const dem::SettleResult&) { packing_sink.apply(sim); });
     }
     for (std::size_t k = 0; k < apertures.size(); ++k) sim.walls()[k].aperture = apertures[k];
     const std::size_t escaped_in_packing = sim.removed_particles();
@@ -406,6 +422,9 @@ class PermeameterCase final : public CaseType {
     r["final_darcy_velocity_m_per_s"] = last.v;
     r["final_permeability_m2"] = last.k;
     r["final_hydraulic_conductivity_m_per_s"] = last.K;
+    // the pressure profile: mean cell pressure per layer of cells, bottom up (what Δp is read from)
+    r["final_layer_pressure_pa"] = core::Json(slices.layer_means(solver.pressure_pa()));
+    r["layer_centre_m"] = core::Json(slices.centres());
     // the clean-water references at the measured velocity: the layers in series
     if (last.v != 0) {
       double dp_ergun = 0, resist_kc = 0;
@@ -647,6 +666,7 @@ class PermeameterCase final : public CaseType {
   std::string basis_ = "fines";
   dem::SettleCriteria settle_;
   std::uint64_t seed_ = 1;
+  std::optional<double> deposition_friction_;
   bool write_vtk_ = true;
   int vtk_frames_ = 6, threads_ = 0;
 };

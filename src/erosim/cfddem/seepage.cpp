@@ -78,13 +78,25 @@ std::vector<double> LayerPressure::layer_means(const std::vector<double>& p_cell
   return sum;
 }
 
-double LayerPressure::at(const std::vector<double>& means, double z) const {
+std::vector<double> LayerPressure::centres() const {
+  std::vector<double> z(static_cast<std::size_t>(layers_));
+  for (int k = 0; k < layers_; ++k) z[static_cast<std::size_t>(k)] = (k + 0.5) * dz_;
+  return z;
+}
+
+double LayerPressure::linear(const std::vector<double>& means, double z) const {
   const double s = z / dz_ - 0.5;  // in layer-centre units
   if (s <= 0) return means.front();
   if (s >= layers_ - 1) return means.back();
   const auto k = static_cast<std::size_t>(std::floor(s));
   const double a = s - static_cast<double>(k);
   return (1 - a) * means[k] + a * means[k + 1];
+}
+
+double LayerPressure::at(const std::vector<double>& means, double z) const {
+  // the mean of z - dz/2 and z + dz/2: exact for a linear profile, and it cancels the odd-even
+  // (checkerboard) mode of the collocated pressure, which alternates layer by layer
+  return 0.5 * (linear(means, z - 0.5 * dz_) + linear(means, z + 0.5 * dz_));
 }
 
 }  // namespace erosim::cfddem

@@ -32,18 +32,22 @@ double slice_porosity(const dem::Particles& p, double radius, double z_lo, doubl
 /// positive; in the coupled solver phi is the superficial flux ε u · S).
 double patch_flow_rate(const cfd::IncompressibleFlow& flow, const std::string& patch);
 
-/// Mean pressure over horizontal layers of cells, interpolated linearly in z between the layer
-/// centres (held beyond the first and last): the pressure "at a height" of a column mesh whose
-/// cells are stacked in `layers` equal layers from z = 0 to `height`.
+/// Mean pressure over horizontal layers of cells: the pressure "at a height" of a column mesh
+/// whose cells are stacked in `layers` equal layers from z = 0 to `height`.
 class LayerPressure {
  public:
   LayerPressure(const mesh::Mesh& m, int layers, double height);
   /// `p_cells` (Pa) per cell; returns the layer means (Pa).
   std::vector<double> layer_means(const std::vector<double>& p_cells) const;
-  /// Pressure (Pa) at height z from the layer means.
+  /// The heights of the layer centres (m), bottom up.
+  std::vector<double> centres() const;
+  /// Pressure (Pa) at height z from the layer means: linear between the layer centres (held beyond
+  /// the first and last), averaged over z - dz/2 and z + dz/2 so that the odd-even (checkerboard)
+  /// mode of the collocated pressure cancels (docs/validation.md §9 "Coupled solver: fixed bed").
   double at(const std::vector<double>& means, double z) const;
 
  private:
+  double linear(const std::vector<double>& means, double z) const;
   std::vector<int> layer_of_;
   std::vector<double> volume_;
   int layers_;
