@@ -50,12 +50,12 @@ rolling_friction = 0.1
 core_cells = 2
 ring_cells = 1
 
+[output]
+vtk = false
+
 [sample]
 settle_time_s = 0.12
 settle_ke_ratio = 1e-3
-
-[output]
-vtk = false
 )";
 
 std::string geometry(double aperture = 0.006, double sample = 0.03) {
@@ -72,10 +72,10 @@ std::string two_layers(double thickness = 0.01) {
 
 std::string tiny(const std::string& top = "pressure_pa = 2000\nramp_time_s = 0.02\n",
                  const std::string& extra = {}, const std::string& layers = two_layers(),
-                 const std::string& geo = geometry()) {
+                 const std::string& geo = geometry(), const std::string& sample = {}) {
   return "[permeameter]\nend_time_s = 0.04\nfluid_time_step_s = 1e-3\ndem_time_step_s = 2.5e-5\n"
          "output_interval_s = 0.005\n" +
-         extra + geo + "[top]\n" + top + layers + kCommon;
+         extra + geo + "[top]\n" + top + layers + kCommon + sample;
 }
 
 std::size_t column(const std::string& header, const std::string& name) {
@@ -155,9 +155,10 @@ TEST(PermeameterCase, FixedGrainsLoseNothing) {
 TEST(PermeameterCase, GsdSampleCarriesTheSuffusionCriteria) {
   const std::string gsd = "size_mm,percent_passing\n3,0\n4.5,20\n5,20\n9,20\n12,100\n";
   const std::string layer = "[[layer]]\ngsd = \"gap.csv\"\nthickness_m = 0.02\nporosity = 0.4\n";
-  const CaseRun r = run_case(
-      tiny("pressure_pa = 2000\nramp_time_s = 0.02\n", "loss_basis = \"sample\"\n", layer, geometry(0.0055)),
-      "gap.csv", gsd);
+  // packed on a closed screen: the sample keeps the grading's fines
+  const CaseRun r = run_case(tiny("pressure_pa = 2000\nramp_time_s = 0.02\n", "loss_basis = \"sample\"\n",
+                                  layer, geometry(0.0055), "closed_base_while_packing = true\n"),
+                             "gap.csv", gsd);
   ASSERT_EQ(r.cli.code, 0) << r.cli.err;
   auto s = erosim::core::Json::parse(slurp(r.out / "summary.json"));
   EXPECT_EQ(s["threshold_percent"].as_double(), 2.0);  // the suffusion threshold, of the sample's mass

@@ -116,7 +116,7 @@ class PermeameterCase final : public CaseType {
     settle_.ke_ratio = smp.get_positive_or("settle_ke_ratio", 1e-5);
     settle_.min_time = std::min(0.05, settle_.max_time);
     cloud_fraction_ = smp.get_in_range_or("cloud_fraction", 0.01, 0.4, 0.3);
-    closed_base_ = smp.get_bool_or("closed_base_while_packing", true);
+    closed_base_ = smp.get_bool_or("closed_base_while_packing", false);
     if (smp.has("deposition_friction")) deposition_friction_ = smp.get_non_negative("deposition_friction");
     seed_ = static_cast<std::uint64_t>(smp.get_int_in_range_or("seed", 0, std::int64_t{1} << 62, 1));
 
@@ -185,9 +185,11 @@ class PermeameterCase final : public CaseType {
     const double radius = 0.5 * rig_->diameter();
     const core::Stopwatch pack_clock;
     std::vector<dem::PackedLayer> packed;
-    // The layers are rained onto a closed base by default (the screen's aperture 0 while packing,
-    // the sample as prepared: its fines content is the grading's); with an open screen, grains that
-    // fall through while the layers rain down are taken here, and are not erosion.
+    // The layers are rained onto the open screen by default: grains that fall through while the
+    // layers rain down are taken here and are not erosion (the loss counts what the seepage moves;
+    // the sample's fines content is what stayed). With closed_base_while_packing the screen's
+    // aperture is 0 while packing: the grading's fines content, but fines that percolated to the
+    // base fall through as soon as the screen opens (docs/validation.md §9 "Permeameter").
     std::vector<double> apertures;
     for (auto& w : sim.walls()) {
       apertures.push_back(w.aperture);
@@ -660,7 +662,7 @@ class PermeameterCase final : public CaseType {
   dem::ContactModel contact_;
   std::vector<LayerInput> layers_;
   std::optional<TimeSeries> top_;
-  bool flow_rate_ = false, fixed_grains_ = false, closed_base_ = true;
+  bool flow_rate_ = false, fixed_grains_ = false, closed_base_ = false;
   double end_time_ = 0, dem_dt_ = 0, output_interval_ = 0, threshold_ = 1, fines_diameter_ = 0;
   double cloud_fraction_ = 0.3;
   std::string basis_ = "fines";
@@ -701,7 +703,7 @@ void register_permeameter_case(CaseRegistry& r) {
             {"layer[].gsd", "-", "none", "", "CSV size_mm,percent_passing"},
             {"sample.fines_diameter_m", "m", "screen aperture", "> 0", "fines: d <= this"},
             {"sample.settle_time_s", "s", "0.5", "> 0", "settling time per layer (max)"},
-            {"sample.closed_base_while_packing", "-", "true", "", "rain the layers onto a closed screen"},
+            {"sample.closed_base_while_packing", "-", "false", "", "rain the layers onto a closed screen"},
             {"sample.settle_ke_ratio", "-", "1e-5", "> 0", "at rest: KE <= this x sum m g d"},
             {"output.vtk_frames", "-", "6", ">= 1", "VTK frames over the run"}},
        .reference = "dissertation §5.3.2-5.3.8, eq. 5-2, Tables 5-4 to 5-12; Ergun (1952); Carman (1937)"},
