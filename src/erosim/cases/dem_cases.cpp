@@ -641,15 +641,7 @@ class PackCase final : public DemCaseBase {
                                                     materials_[grains_.material].density, grains_.seed, 1e-6);
     if (placed < radii.size())
       core::log_warning("pack: placed {} of {} grains in the insertion cloud", placed, radii.size());
-    if (deposition_friction_) {
-      dem::MaterialTable dep;
-      for (int k = 0; k < materials_.size(); ++k) {
-        dem::Material m = materials_[k];
-        m.friction = *deposition_friction_;
-        dep.add(m);
-      }
-      sim.set_materials(dep);
-    }
+    if (deposition_friction_) sim.set_materials(materials_.with_friction(*deposition_friction_));
     phase_two_ = !deposition_friction_;
     bool& phase_two = phase_two_;
     const double g = dem::norm(settings_.gravity);

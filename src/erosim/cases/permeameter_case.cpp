@@ -197,15 +197,7 @@ class PermeameterCase final : public CaseType {
     }
     // Denser packings: the layers deposited with a lower friction (`pack`'s deposition_friction),
     // then settled again with the materials' own.
-    if (deposition_friction_) {
-      dem::MaterialTable dep;
-      for (int k = 0; k < materials_.size(); ++k) {
-        dem::Material m = materials_[k];
-        m.friction = *deposition_friction_;
-        dep.add(m);
-      }
-      sim.set_materials(dep);
-    }
+    if (deposition_friction_) sim.set_materials(materials_.with_friction(*deposition_friction_));
     dem::Sink packing_sink(rig_->sink_level());
     try {
       packed = dem::pack_layers(

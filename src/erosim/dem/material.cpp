@@ -77,4 +77,13 @@ void MaterialTable::finalize() {
   }
 }
 
+MaterialTable MaterialTable::with_friction(double friction) const {
+  MaterialTable t = *this;
+  for (auto& m : t.materials_) m.friction = friction;
+  for (auto& o : t.overrides_)
+    if (o.friction >= 0) o.friction = friction;
+  t.finalize();
+  return t;
+}
+
 }  // namespace erosim::dem

@@ -66,6 +66,9 @@ class MaterialTable {
 
   /// Build the n x n pair table (call after the last add/set_override).
   void finalize();
+  /// The same materials and pair overrides with every sliding friction set to `friction` (a
+  /// deposition at lower friction for a denser packing), finalised.
+  MaterialTable with_friction(double friction) const;
   const PairCoefficients& pair(int a, int b) const { return table_[a * n_ + b]; }
   const std::vector<PairCoefficients>& table() const { return table_; }
   int stride() const { return n_; }
