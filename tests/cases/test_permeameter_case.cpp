@@ -139,15 +139,22 @@ TEST(PermeameterCase, WritesTheOutputContractAndConservesGrains) {
   EXPECT_TRUE(fs::exists(r.out / "criteria.csv"));
 }
 
-// Held grains: clean water through a fixed sample; nothing passes the screen, and water flows down.
+// Held grains: clean water through a fixed sample; nothing passes the screen, and water flows down;
+// the VTK series are written.
 TEST(PermeameterCase, FixedGrainsLoseNothing) {
-  const CaseRun r = run_case(tiny("pressure_pa = 1000\n", "fixed_grains = true\n"));
+  std::string body = tiny("pressure_pa = 1000\n", "fixed_grains = true\n");
+  body.replace(body.find("vtk = false"), 11, "vtk = true\nvtk_frames = 2");
+  const CaseRun r = run_case(body);
   ASSERT_EQ(r.cli.code, 0) << r.cli.err;
   auto s = erosim::core::Json::parse(slurp(r.out / "summary.json"));
   EXPECT_EQ(s["grains_passed"].as_int(), 0);
   EXPECT_EQ(s["verdict"].as_string(), "stable");
   EXPECT_GT(s["final_darcy_velocity_m_per_s"].as_double(), 0.0);
   EXPECT_GT(s["final_permeability_m2"].as_double(), 0.0);
+  // VTK of the grains and the fluid at the first and last output (SPEC §2)
+  for (const char* f :
+       {"particles.pvd", "fluid.pvd", "particles_00000.vtp", "particles_00001.vtp", "fluid_00001.vtu"})
+    EXPECT_TRUE(fs::exists(r.out / "vtk" / f)) << f;
 }
 
 // A one-layer sample from a gap-graded GSD: the six suffusion criteria of `erosim stability` sit
