@@ -12,7 +12,7 @@
   X(bet)
 #define EROSIM_COUPLED_RIGS(X) \
   X(column)                    \
-  X(efa_channel)                \
+  X(efa_channel)               \
   X(permeameter)
 // clang-format on
 
