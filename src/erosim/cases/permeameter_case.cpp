@@ -220,6 +220,7 @@ class PermeameterCase final : public CaseType {
     for (const auto& L : pack) asked += L.radii.size();
     core::log_info("permeameter: packed {} of {} grains in {} layer(s) in {:.1f} s ({:.3g} s simulated)",
                    sim.particles().size(), asked, packed.size(), pack_clock.seconds(), sim.time());
+    const double packing_seconds = pack_clock.seconds();
     // grains below the screen after packing (fines that fell through while raining) are not erosion
     dem::Sink sink(rig_->sink_level());
     std::size_t lost_in_packing = escaped_in_packing + packing_sink.count();
@@ -445,7 +446,7 @@ class PermeameterCase final : public CaseType {
     for (int k = 0; k < static_cast<int>(cfddem::CouplingPhase::count); ++k)
       prof[std::string(cfddem::phase_name(static_cast<cfddem::CouplingPhase>(k))) + "_s"] =
           solver.timers().seconds[static_cast<std::size_t>(k)];
-    prof["packing_s"] = pack_clock.seconds();
+    prof["packing_s"] = packing_seconds;
     r["phase_wall_time"] = prof;
     r["wall_time_s"] = clock.seconds();
     if (ctx.out) {
