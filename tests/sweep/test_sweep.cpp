@@ -233,3 +233,21 @@ TEST(SweepMainEffects, RangeOfTheMeansOverTheMeanMagnitude) {
 }
 
 }  // namespace
+
+// Every sweep shipped in cases/sweeps reads: its keys, its table and every row against its base case
+// (read_sweep checks them all before a row runs), so an example that has gone stale fails here.
+TEST(SweepFile, EveryShippedSweepReadsAgainstItsBaseCase) {
+  const fs::path dir = fs::path(EROSIM_SOURCE_DIR) / "cases" / "sweeps";
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".toml") continue;
+    ++n;
+    try {
+      const auto spec = erosim::sweep::read_sweep(e.path());
+      EXPECT_FALSE(spec.rows.empty()) << e.path();
+    } catch (const std::exception& ex) {
+      ADD_FAILURE() << e.path() << ": " << ex.what();
+    }
+  }
+  EXPECT_GE(n, 9);
+}
