@@ -99,11 +99,7 @@ class DemCaseBase : public CaseType {
     if (checkpoint_in_) {
       // Not a checkpoint at all: said now, before the output folder is touched (a failed resume
       // leaves the run in it as it was). Whether it fits this case is known when it is restored.
-      std::ifstream f(*checkpoint_in_, std::ios::binary);
-      std::string head(16, '\0');
-      f.read(head.data(), static_cast<std::streamsize>(head.size()));
-      head.resize(static_cast<std::size_t>(f.gcount()));
-      if (!dem::Simulation::is_checkpoint(head))
+      if (!dem::Simulation::is_checkpoint(core::read_file_head(*checkpoint_in_, 16)))
         throw initial_section_->error("checkpoint", "not an erosim DEM checkpoint (no EROSIMDEMCK1 header)",
                                       "a checkpoint.bin written by a run of this case");
     }

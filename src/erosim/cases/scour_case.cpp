@@ -142,11 +142,7 @@ class ScourCase final : public CaseType {
     if (checkpoint_in_) {
       // Not a checkpoint at all: said now, before the output folder is touched (a failed resume
       // leaves the run in it as it was). Whether it fits this case is known when it is restored.
-      std::ifstream f(*checkpoint_in_, std::ios::binary);
-      std::string head(8, '\0');
-      f.read(head.data(), static_cast<std::streamsize>(head.size()));
-      head.resize(static_cast<std::size_t>(f.gcount()));
-      if (!scour::ScourLoop::is_checkpoint(head))
+      if (!scour::ScourLoop::is_checkpoint(core::read_file_head(*checkpoint_in_, 8)))
         throw in.error("checkpoint",
                        "not a scour checkpoint (no ESCOUR03 header, nor the older ESCOUR02 or ESCOUR01)",
                        "a checkpoint.bin written by a run of this case");

@@ -18,7 +18,7 @@ double sphere_slab_volume(double r, double zc, double a, double b) {
   const auto F = [r](double s) { return r * r * s - s * s * s / 3.0; };
   return std::numbers::pi * (F(hi) - F(lo));
 }
-constexpr double seconds_per_hour = 3600.0;
+constexpr double to_mm_per_hr = 1e3 * 3600.0;  // m/s -> mm/hr
 }  // namespace
 
 ErodedLedger::ErodedLedger(const dem::Particles& p, const dem::Vec3& lo, const dem::Vec3& hi, double surface,
@@ -78,19 +78,51 @@ bool ErodedLedger::is_eroded(std::int64_t id) const {
   return id >= 0 && static_cast<std::size_t>(id) < state_.size() && state_[static_cast<std::size_t>(id)] == 1;
 }
 
+namespace {
+/// One past the first sample whose eroded depth V / bulk exceeds `max_depth` (the history's size
+/// when none does); `receded` says whether one did.
+std::size_t depth_limit_end(const std::vector<ErosionSample>& history, double bulk, double max_depth,
+                            bool& receded) {
+  for (std::size_t i = 0; i < history.size(); ++i)
+    if (history[i].eroded_volume_m3 / bulk > max_depth) {
+      receded = true;
+      return i + 1;
+    }
+  return history.size();
+}
+
+/// The window [a, b] of a rate: its span, the grains eroded in it (N), the resolution (one mean
+/// grain over the span) and, with N = 0, the below-resolution bound of 1.84 grains (Gehrels 1986,
+/// the 84 % upper limit of a zero count). Returns whether a rate can be given (N > 0).
+bool count_window(ErosionRate& r, const ErosionSample& a, const ErosionSample& b, double bulk,
+                  double mean_grain_volume) {
+  r.window_start_s = a.time_s;
+  r.window_end_s = b.time_s;
+  r.window_s = b.time_s - a.time_s;
+  if (!(r.window_s > 0)) return false;
+  r.grains_in_window = b.eroded_grains - a.eroded_grains;
+  r.resolution_mm_per_hr = mean_grain_volume / bulk / r.window_s * to_mm_per_hr;
+  if (r.grains_in_window > 0) return true;
+  r.below_resolution = true;
+  r.upper_bound_mm_per_hr = 1.84 * r.resolution_mm_per_hr;
+  r.uncertainty_mm_per_hr = r.upper_bound_mm_per_hr;
+  return false;
+}
+
+/// The rate (mm/hr) and its Poisson uncertainty, rate / sqrt(N).
+void set_rate(ErosionRate& r, double rate_mm_per_hr) {
+  r.rate_mm_per_hr = rate_mm_per_hr;
+  r.uncertainty_mm_per_hr = rate_mm_per_hr / std::sqrt(static_cast<double>(r.grains_in_window));
+}
+}  // namespace
+
 ErosionRate fit_erosion_rate(const std::vector<ErosionSample>& history, double t_start, double porosity,
                              double area_m2, double mean_grain_volume_m3, double max_depth_m) {
   ErosionRate r;
   if (!(area_m2 > 0) || !(porosity < 1)) return r;
   const double bulk = (1 - porosity) * area_m2;  // m^3 of solid per m of eroded depth
-  // the end of the window: the first sample past the depth limit (inclusive)
-  std::size_t end = history.size();
-  for (std::size_t i = 0; i < history.size(); ++i)
-    if (history[i].eroded_volume_m3 / bulk > max_depth_m) {
-      end = i + 1;
-      r.receded = true;
-      break;
-    }
+  // the window ends at the first sample past the depth limit (inclusive)
+  const std::size_t end = depth_limit_end(history, bulk, max_depth_m, r.receded);
   if (r.receded && history[end - 1].time_s <= t_start) {
     r.receded_in_startup = true;
     t_start = 0;
@@ -98,9 +130,7 @@ ErosionRate fit_erosion_rate(const std::vector<ErosionSample>& history, double t
   std::vector<const ErosionSample*> w;
   for (std::size_t i = 0; i < end; ++i)
     if (history[i].time_s >= t_start) w.push_back(&history[i]);
-  if (w.size() < 2) return r;
-  r.window_start_s = w.front()->time_s;
-  r.window_end_s = w.back()->time_s;
+  if (w.size() < 2 || !count_window(r, *w.front(), *w.back(), bulk, mean_grain_volume_m3)) return r;
   // least-squares slope of z(t) = V(t) / bulk
   double st = 0, sz = 0;
   for (const auto* s : w) st += s->time_s, sz += s->eroded_volume_m3 / bulk;
@@ -111,18 +141,7 @@ ErosionRate fit_erosion_rate(const std::vector<ErosionSample>& history, double t
     num += dt * (s->eroded_volume_m3 / bulk - zm);
     den += dt * dt;
   }
-  const double to_mm_per_hr = 1e3 * seconds_per_hour;
-  r.window_s = w.back()->time_s - w.front()->time_s;
-  r.grains_in_window = w.back()->eroded_grains - w.front()->eroded_grains;
-  r.resolution_mm_per_hr = r.window_s > 0 ? mean_grain_volume_m3 / bulk / r.window_s * to_mm_per_hr : 0.0;
-  if (r.grains_in_window == 0) {
-    r.below_resolution = true;
-    r.upper_bound_mm_per_hr = 1.84 * r.resolution_mm_per_hr;  // Gehrels (1986), 84 % upper limit of 0
-    r.uncertainty_mm_per_hr = r.upper_bound_mm_per_hr;
-    return r;
-  }
-  r.rate_mm_per_hr = den > 0 ? std::max(0.0, num / den) * to_mm_per_hr : 0.0;
-  r.uncertainty_mm_per_hr = r.rate_mm_per_hr / std::sqrt(static_cast<double>(r.grains_in_window));
+  set_rate(r, den > 0 ? std::max(0.0, num / den) * to_mm_per_hr : 0.0);
   return r;
 }
 
@@ -131,30 +150,11 @@ ErosionRate mean_erosion_rate(const std::vector<ErosionSample>& history, double 
   ErosionRate r;
   if (history.size() < 2 || !(area_m2 > 0) || !(porosity < 1)) return r;
   const double bulk = (1 - porosity) * area_m2;
-  std::size_t end = history.size() - 1;
-  for (std::size_t i = 0; i < history.size(); ++i)
-    if (history[i].eroded_volume_m3 / bulk > max_depth_m) {
-      end = i;
-      r.receded = true;
-      break;
-    }
+  const std::size_t end = depth_limit_end(history, bulk, max_depth_m, r.receded);
   const auto& a = history.front();
-  const auto& b = history[end];
-  r.window_start_s = a.time_s;
-  r.window_end_s = b.time_s;
-  r.window_s = b.time_s - a.time_s;
-  if (!(r.window_s > 0)) return r;
-  const double to_mm_per_hr = 1e3 * seconds_per_hour;
-  r.grains_in_window = b.eroded_grains - a.eroded_grains;
-  r.resolution_mm_per_hr = mean_grain_volume_m3 / bulk / r.window_s * to_mm_per_hr;
-  if (r.grains_in_window == 0) {
-    r.below_resolution = true;
-    r.upper_bound_mm_per_hr = 1.84 * r.resolution_mm_per_hr;  // Gehrels (1986)
-    r.uncertainty_mm_per_hr = r.upper_bound_mm_per_hr;
-    return r;
-  }
-  r.rate_mm_per_hr = (b.eroded_volume_m3 - a.eroded_volume_m3) / bulk / r.window_s * to_mm_per_hr;
-  r.uncertainty_mm_per_hr = r.rate_mm_per_hr / std::sqrt(static_cast<double>(r.grains_in_window));
+  const auto& b = history[r.receded ? end - 1 : history.size() - 1];
+  if (!count_window(r, a, b, bulk, mean_grain_volume_m3)) return r;
+  set_rate(r, (b.eroded_volume_m3 - a.eroded_volume_m3) / bulk / r.window_s * to_mm_per_hr);
   return r;
 }
 

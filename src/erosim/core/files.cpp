@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <fstream>
 #include <sstream>
@@ -31,6 +32,14 @@ void write_file_atomic(const std::filesystem::path& file, std::string_view conte
     std::filesystem::remove(tmp, ec);  // never leave a temporary behind
     throw;
   }
+}
+
+std::string read_file_head(const std::filesystem::path& file, std::size_t bytes) {
+  std::ifstream in(file, std::ios::binary);
+  std::string head(bytes, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+  return head;
 }
 
 std::string read_text_file(const std::filesystem::path& file) {
