@@ -56,11 +56,6 @@ using dem::Vec3;
 
 constexpr double threshold_rate_mm_per_hr = 0.1;  // SPEC §4.1: critical values at 0.1 mm/hr
 
-std::string read_file_bytes(const std::filesystem::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 std::span<const double> flat(const std::vector<Vec3>& a) {
   return {reinterpret_cast<const double*>(a.data()), 3 * a.size()};
 }
@@ -114,11 +109,7 @@ class NumericalEfaCase final : public CaseType {
     output_interval_ = c.get_positive_or("output_interval_s", std::min(0.05, run_time_ / 20));
     if (auto f = c.maybe_file("sample_checkpoint")) {
       checkpoint_in_ = *f;
-      std::ifstream in(*f, std::ios::binary);
-      std::string head(16, '\0');
-      in.read(head.data(), static_cast<std::streamsize>(head.size()));
-      head.resize(static_cast<std::size_t>(in.gcount()));
-      if (!dem::Simulation::is_checkpoint(head))
+      if (!dem::Simulation::is_checkpoint(core::read_file_head(*f, 16)))
         throw c.error("sample_checkpoint", "not an erosim DEM checkpoint",
                       "the sample_checkpoint.bin of an earlier numerical_efa run");
     }
@@ -176,9 +167,6 @@ class NumericalEfaCase final : public CaseType {
     const core::Section v = root.section_or_empty("void_fraction");
     located(v, [&] { cfddem::check_resolution(mesh_, dmax, settings_.void_fraction, v.path()); });
 
-    const core::Section f = root.section_or_empty("fluid");
-    water_viscosity_ = settings_.fluid.viscosity;
-    (void)f;
     const core::Section o = root.section_or_empty("output");
     write_vtk_ = o.get_bool_or("vtk", true);
     threads_ = static_cast<int>(o.get_int_in_range_or("threads", 0, 4096, 0));
@@ -275,7 +263,7 @@ class NumericalEfaCase final : public CaseType {
 
   /// A child run's result: its summary's one run and its erosion history.
   VelocityResult read_child(const std::filesystem::path& dir, double velocity) const {
-    auto s = core::Json::parse(read_file_bytes(dir / "summary.json"));
+    auto s = core::Json::parse(core::read_text_file(dir / "summary.json"));
     auto run = s["runs"].as_array().at(0);
     VelocityResult r;
     r.velocity = velocity;
@@ -343,7 +331,7 @@ class NumericalEfaCase final : public CaseType {
   std::string prepare_sample(RunContext& ctx) {
     if (checkpoint_in_) {
       auto sim = make_simulation();
-      const std::string bytes = read_file_bytes(*checkpoint_in_);
+      const std::string bytes = core::read_text_file(*checkpoint_in_);
       try {
         sim->restore(bytes);
       } catch (const std::invalid_argument& e) {
@@ -379,16 +367,7 @@ class NumericalEfaCase final : public CaseType {
     dem::SettleCriteria sc;
     sc.max_time = settle_time_;
     sc.min_time = std::min(0.1, settle_time_);
-    if (deposition_friction_) {
-      dem::MaterialTable dep;
-      for (int m = 0; m < materials_.size(); ++m) {
-        dem::Material x = materials_[m];
-        x.friction = *deposition_friction_;
-        dep.add(x);
-      }
-      dep.finalize();
-      sim->set_materials(dep);
-    }
+    if (deposition_friction_) sim->set_materials(materials_.with_friction(*deposition_friction_));
     dem::settle(*sim, sc);
     if (deposition_friction_) sim->set_materials(materials_);
     // strike off: the grains whose centre is above the floor go (the EFA pushes the sample flush)
@@ -430,9 +409,8 @@ class NumericalEfaCase final : public CaseType {
   /// 4-34/4-35). The pressure-gradient force is left out: on meshes of grain-sized cells it is
   /// dominated by the stagnation at the recess's downstream lip (measured: -0.05 N on the surface
   /// layer at 1.5 m/s, against a drag of +0.04 N), which the EFA's flush sample does not have.
-  void bed_stresses(const cfddem::CoupledSolver& solver, const dem::Simulation& sim,
+  void bed_stresses(const std::vector<dem::Vec3>& drag, const dem::Simulation& sim,
                     const cfddem::ErodedLedger& ledger, double& tau_bed, double& tau_grain) const {
-    const auto drag = solver.particle_fluid_forces(true);
     const auto& p = sim.particles();
     const double d50 = grains_.d50();
     double fx = 0, sum = 0;
@@ -454,7 +432,6 @@ class NumericalEfaCase final : public CaseType {
     r.velocity = velocities_[k];
     auto sim = make_simulation();
     sim->restore(sample);
-    const double t0 = sim->time();
     const double rho = settings_.fluid.density;
     const cfd::FvMesh fv(mesh_);
     cfd::IncompressibleFlow flow(fv, settings_.fluid.viscosity / rho);
@@ -484,11 +461,13 @@ class NumericalEfaCase final : public CaseType {
     const double bulk = (1 - porosity_) * bed_.area();
     double tau_bed_sum = 0, tau_grain_sum = 0;
     int tau_n = 0;
+    std::vector<dem::Vec3> drag, total;  // the grains' fluid forces, refreshed when they are read
     auto sample_now = [&](double t) {
       ledger.update(sim->particles());
       r.history.push_back({t, ledger.eroded_grains(), ledger.eroded_volume()});
       double tb = 0, tg = 0;
-      bed_stresses(solver, *sim, ledger, tb, tg);
+      solver.particle_fluid_forces(drag, total);
+      bed_stresses(drag, *sim, ledger, tb, tg);
       if (t >= startup_) tau_bed_sum += tb, tau_grain_sum += tg, ++tau_n;
       if (history)
         history->row({t, static_cast<double>(ledger.eroded_grains()),
@@ -505,8 +484,11 @@ class NumericalEfaCase final : public CaseType {
       r.particle_steps += static_cast<double>(sim->particles().size()) * solver.substeps();
       solver.step();
       const double t = static_cast<double>(s) * dtf;
-      tracker.step(t, sim->particles(), solver.particle_fluid_forces(true),
-                   solver.particle_fluid_forces(false));
+      // departures after the start-up (the impulsive start flushes loose grains at once)
+      if (t >= startup_) {
+        solver.particle_fluid_forces(drag, total);
+        tracker.step(t, sim->particles(), drag, total);
+      }
       if (t >= next_output - 0.5 * dtf || s == n_steps) {
         sample_now(t);
         next_output += output_interval_;
@@ -514,7 +496,6 @@ class NumericalEfaCase final : public CaseType {
       }
     }
     progress.finish();
-    (void)t0;
     const double max_depth = max_depth_d50_ * grains_.d50();
     const auto window = cfddem::fit_erosion_rate(r.history, startup_, porosity_, bed_.area(),
                                                  ledger.mean_grain_volume(), max_depth);
@@ -530,7 +511,7 @@ class NumericalEfaCase final : public CaseType {
     ch.length_scale_m = bed_.flow_length_scale;
     ch.roughness_m = 0.5 * grains_.d50();  // eps = D50 / 2 (§4.2.3)
     ch.water_density_kg_per_m3 = rho;
-    ch.water_viscosity_pa_s = water_viscosity_;
+    ch.water_viscosity_pa_s = settings_.fluid.viscosity;
     r.tau_moody = geotech::efa_shear_stress_pa(r.velocity, ch);
     r.departures = tracker.tracks();
     r.timers = solver.timers();
@@ -772,7 +753,7 @@ class NumericalEfaCase final : public CaseType {
   cfddem::ErosionRule rule_;
   std::vector<double> velocities_;
   double run_time_ = 0, startup_ = 0, dem_dt_ = 0, output_interval_ = 0;
-  double target_porosity_ = 0.4, overfill_ = 1.3, settle_time_ = 0.5, water_viscosity_ = 1e-3;
+  double target_porosity_ = 0.4, overfill_ = 1.3, settle_time_ = 0.5;
   double porosity_ = 0, max_depth_d50_ = 1.0;
   std::string rate_method_ = "run_mean";
   std::optional<double> deposition_friction_;

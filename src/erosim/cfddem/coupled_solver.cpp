@@ -378,9 +378,10 @@ void CoupledSolver::check_divergence() const {
   }
 }
 
-std::vector<Vec3> CoupledSolver::particle_fluid_forces(bool drag_only) const {
+void CoupledSolver::particle_fluid_forces(std::vector<Vec3>& drag, std::vector<Vec3>& total) const {
   const auto& p = sim_->particles();
-  std::vector<Vec3> out(p.size());
+  drag.assign(p.size(), Vec3{});
+  total.assign(p.size(), Vec3{});
   const double inv_n = 1.0 / substeps_;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto id = p.id[i];
@@ -388,9 +389,9 @@ std::vector<Vec3> CoupledSolver::particle_fluid_forces(bool drag_only) const {
     const std::int64_t k = slot_of_id_[static_cast<std::size_t>(id)];
     if (k < 0 || static_cast<std::size_t>(k) >= drag_sum_.size()) continue;
     const auto ks = static_cast<std::size_t>(k);
-    out[i] = inv_n * drag_sum_[ks] + (drag_only ? Vec3{} : frozen_[ks]);
+    drag[i] = inv_n * drag_sum_[ks];
+    total[i] = drag[i] + frozen_[ks];
   }
-  return out;
 }
 
 std::vector<double> CoupledSolver::pressure_pa() const {

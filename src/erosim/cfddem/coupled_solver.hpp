@@ -112,11 +112,12 @@ class CoupledSolver {
   /// The attached turbulence model (nullptr for laminar).
   const cfd::TurbulenceModel* turbulence() const { return turbulence_.get(); }
   const LimitReport& last_limits() const { return limits_; }
-  /// The fluid force on each particle in the last step (N), by the particles' current storage
-  /// index: the drag averaged over the substeps plus the other fluid forces (pressure gradient,
-  /// buoyancy, lift, ...), or the drag alone (`drag_only`); zero for a grain outside the fluid or
-  /// inserted since the step began.
-  std::vector<Vec3> particle_fluid_forces(bool drag_only = false) const;
+  /// The fluid forces on each particle in the last step (N), by the particles' current storage
+  /// index, into `drag` (the drag averaged over the substeps) and `total` (the drag plus the other
+  /// fluid forces: pressure gradient, buoyancy, lift, ...); zero for a grain outside the fluid or
+  /// inserted since the step began. The vectors are resized to the particle count (no allocation
+  /// once they are large enough: callers keep them across steps).
+  void particle_fluid_forces(std::vector<Vec3>& drag, std::vector<Vec3>& total) const;
   /// The pressure in Pa (the solver's kinematic p times rho_f) per cell.
   std::vector<double> pressure_pa() const;
 
