@@ -121,4 +121,22 @@ inline CliResult run_erosim(const std::string& args, const std::filesystem::path
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
+/// A case run by the end-to-end tests: erosim's result, the test's scratch folder and the output folder.
+struct CaseRun {
+  CliResult cli;
+  std::filesystem::path dir, out;
+};
+
+/// Write `toml` as case.toml into a fresh scratch folder of the running test (`prefix`), with an
+/// optional `extra_file` holding `extra_text` beside it, and run `erosim run case.toml -o out <args>`.
+inline CaseRun run_case_in_scratch(const std::string& prefix, const std::string& toml,
+                                   const std::string& args, const std::string& extra_file = {},
+                                   const std::string& extra_text = {}) {
+  const std::filesystem::path dir = test_scratch_dir(prefix);
+  if (!extra_file.empty()) write_file(dir / extra_file, extra_text);
+  const std::filesystem::path file = write_file(dir / "case.toml", toml);
+  const std::filesystem::path out = dir / "out";
+  return {run_erosim("run " + q(file) + " -o " + q(out) + " " + args), dir, out};
+}
+
 }  // namespace erosim::test

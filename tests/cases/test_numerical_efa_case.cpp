@@ -46,18 +46,11 @@ std::string tiny(const std::string& efa_extra = {}, const std::string& sample_ex
          sample_extra + kMaterials + extra;
 }
 
-struct CaseRun {
-  erosim::test::CliResult cli;
-  fs::path dir, out;
-};
+using erosim::test::CaseRun;
 
 CaseRun run_case(const std::string& body, const std::string& args = {}) {
-  const fs::path dir = test_scratch_dir("erosim_numerical_efa");
-  const fs::path file = write_file(dir / "case.toml", body);
-  const fs::path out = dir / "out";
-  return {
-      run_erosim("run " + q(file) + " -o " + q(out) + " --no-plots " + (args.empty() ? "--threads 1" : args)),
-      dir, out};
+  return erosim::test::run_case_in_scratch(
+      "erosim_numerical_efa", body, "--no-plots " + (args.empty() ? std::string("--threads 1") : args));
 }
 
 }  // namespace

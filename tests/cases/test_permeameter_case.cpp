@@ -22,19 +22,13 @@ using erosim::test::write_file;
 
 namespace {
 
-struct CaseRun {
-  erosim::test::CliResult cli;
-  fs::path dir, out;
-};
+using erosim::test::CaseRun;
 
 CaseRun run_case(const std::string& body, const std::string& extra_file = {},
                  const std::string& extra_text = {}) {
-  const fs::path dir = test_scratch_dir("erosim_permeameter_case");
-  if (!extra_file.empty()) write_file(dir / extra_file, extra_text);
-  const fs::path file =
-      write_file(dir / "case.toml", "[case]\ntype = \"permeameter\"\nname = \"t\"\n" + body);
-  const fs::path out = dir / "out";
-  return {run_erosim("run '" + file.string() + "' -o '" + out.string() + "' --threads 1"), dir, out};
+  return erosim::test::run_case_in_scratch("erosim_permeameter_case",
+                                           "[case]\ntype = \"permeameter\"\nname = \"t\"\n" + body,
+                                           "--threads 1", extra_file, extra_text);
 }
 
 const std::string kCommon = R"(
