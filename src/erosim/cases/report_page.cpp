@@ -348,8 +348,6 @@ std::string plots_html(const fs::path& dir, const std::vector<std::string>& file
   return s;
 }
 
-namespace {
-
 std::vector<std::string> split_csv_line(const std::string& line) {
   // erosim's CSV files quote nothing (their cells hold no commas); a quoted cell is read whole
   std::vector<std::string> cells;
@@ -368,6 +366,8 @@ std::vector<std::string> split_csv_line(const std::string& line) {
   cells.push_back(c);
   return cells;
 }
+
+namespace {
 
 std::string number_cell(const std::string& text) {
   char* end = nullptr;

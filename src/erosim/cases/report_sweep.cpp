@@ -15,27 +15,12 @@ using namespace report_detail;
 
 namespace {
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string c;
-  for (char ch : line) {
-    if (ch == ',') {
-      cells.push_back(c);
-      c.clear();
-    } else if (ch != '\r') {
-      c += ch;
-    }
-  }
-  cells.push_back(c);
-  return cells;
-}
-
 /// sweep.csv with the id of each row linked to the row's report (where the row finished).
 std::string rows_html(const fs::path& dir) {
   std::ifstream in(dir / "sweep.csv");
   std::string line;
   if (!std::getline(in, line)) return "<p class=\"note\">No sweep.csv in this folder.</p>\n";
-  const std::vector<std::string> header = split(line);
+  const std::vector<std::string> header = split_csv_line(line);
   std::string s =
       "<p class=\"note\">One row per case: <a href=\"sweep.csv\">sweep.csv</a>. Each id links to "
       "that case's own report.</p>\n<table>\n<tr>";
@@ -47,7 +32,7 @@ std::string rows_html(const fs::path& dir) {
   s += "</tr>\n";
   while (std::getline(in, line)) {
     if (line.empty()) continue;
-    const std::vector<std::string> cells = split(line);
+    const std::vector<std::string> cells = split_csv_line(line);
     s += "<tr>";
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const std::string& c = cells[i];
