@@ -4,7 +4,9 @@
 // the floor exits 3 naming the cells). Tiny columns of tens of grains: well under a second each.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <string>
 
 #include "cli_test_util.hpp"
@@ -271,6 +273,30 @@ start_s = 1.0
   EXPECT_EQ(header.rfind("time_s,in_domain_kg,removed_kg,initial_kg,inserted_kg,imbalance_kg", 0), 0u)
       << header;
   EXPECT_GE(rows.size(), 2u);
+}
+
+// A concentration feed through an inlet ramped from rest carries c of the flow that is there: over
+// 0.02 s with a ramp of 0.01 s it owes c v A (0.02 - 0.01 / 2) = 3.24e-5 kg, 23 grains of 1 mm
+// (the full flow for the whole run would owe 31).
+TEST(CfdDemCase, AConcentrationFeedFollowsTheInletRamp) {
+  const std::string feed = R"(
+[[feed]]
+region_m = [0.0, 0.0, 0.014, 0.012, 0.012, 0.022]
+concentration_g_per_l = 500
+diameter_m = 0.001
+)";
+  const CaseRun r = run_case(tiny(
+      "end_time_s = 0.02\nfluid_time_step_s = 1e-3\ndem_time_step_s = 2.5e-5\n",
+      "size_m = [0.012, 0.012, 0.024]\ncells = [2, 2, 4]\n", "velocity_m_per_s = 0.03\nramp_time_s = 0.01\n",
+      "source = \"pack\"\ncount = 40\ndiameter_m = 0.002\nsettle_time_s = 0.03\n", feed));
+  ASSERT_EQ(r.cli.code, 0) << r.cli.err;
+  auto s = erosim::core::Json::parse(slurp(r.out / "summary.json"));
+  auto f = s["feed"]["feeds"].as_array();
+  ASSERT_EQ(f.size(), 1u);
+  const double grain = 2650 * std::numbers::pi / 6 * 1e-9;  // kg
+  const double owed = 500 * 0.03 * 0.012 * 0.012 * (0.02 - 0.5 * 0.01);
+  EXPECT_EQ(f[0]["inserted_grains"].as_double(), std::floor(owed / grain));
+  EXPECT_TRUE(s["mass_ledger"]["closes"].as_bool());
 }
 
 // The spouted_bed rig through the case type (issue 15 part 4): a small bed 30 mm wide of three

@@ -1,13 +1,17 @@
 // The pieces of the `infilling` case type (cases/infilling.hpp; issue 15 part 3): the receding
-// hydrograph and its reading, its integration against a hand-computed integral, and the grain mass
-// ledger's closure. Milliseconds.
+// hydrograph and its reading, its integration against a hand-computed integral, and the closure of
+// the grain mass ledger the case keeps (feed_setup.hpp). Milliseconds.
 #include <gtest/gtest.h>
 
 #include <numbers>
 
+#include "../dem/dem_test_util.hpp"
+#include "erosim/cases/feed_setup.hpp"
 #include "erosim/cases/infilling.hpp"
 #include "erosim/core/config.hpp"
 #include "erosim/core/error.hpp"
+#include "erosim/dem/simulation.hpp"
+#include "erosim/rigs/rig.hpp"
 
 namespace {
 
@@ -86,37 +90,40 @@ TEST(InfillingHydrograph, IntegrationIsTheHandComputedTrapezoid) {
   EXPECT_NEAR(sum, 55800.0, 1e-9);
 }
 
-// in the domain + removed = initial (+ inserted = 0), with grains leaving at different updates and
-// the survivors reordered (the engine's spatial sort changes indices, never ids)
-TEST(InfillingLedger, ClosesAsGrainsLeave) {
-  erosim::dem::Particles p;
-  double total = 0;
-  for (int i = 0; i < 10; ++i) {
-    const double r = 1e-3 * (1 + 0.1 * i);
-    p.add({0.01 * i, 0, 0}, r, 2650, 0);
-    total += 2650 * 4.0 / 3.0 * std::numbers::pi * r * r * r;
-  }
-  cases::GrainMassLedger ledger(p);
-  EXPECT_NEAR(ledger.initial_kg(), total, 1e-15);
-  EXPECT_DOUBLE_EQ(ledger.inserted_kg(), 0.0);
-  EXPECT_NEAR(ledger.imbalance_kg(), 0.0, 1e-18);
-  const double m3 = p.mass[3], m7 = p.mass[7], m0 = p.mass[0];
-  std::vector<char> keep(10, 1);
-  keep[3] = keep[7] = 0;
-  p.compact(keep);
-  ledger.update(p);
-  EXPECT_EQ(ledger.removed_grains(), 2u);
-  EXPECT_NEAR(ledger.removed_kg(), m3 + m7, 1e-18);
-  EXPECT_NEAR(ledger.in_domain_kg() + ledger.removed_kg(), ledger.initial_kg(), 1e-18);
-  std::vector<std::uint32_t> order{7, 6, 5, 4, 3, 2, 1, 0};
-  p.permute(order);
-  ledger.update(p);
-  EXPECT_EQ(ledger.removed_grains(), 2u);  // a reordered grain is not a removed one
-  keep.assign(p.size(), 1);
-  keep[7] = 0;  // the first grain (id 0), now last
-  p.compact(keep);
-  ledger.update(p);
-  EXPECT_EQ(ledger.removed_grains(), 3u);
-  EXPECT_NEAR(ledger.removed_kg(), m3 + m7 + m0, 1e-18);
-  EXPECT_LE(std::abs(ledger.imbalance_kg()), 1e-18);
+// The ledger every coupled run keeps (cases/feed_setup.hpp; the infilling case's since it took the
+// coupled cases' ledger): in the domain + removed = initial, with grains leaving between updates, and
+// the escapes of the bed's preparation not booked to the run. A restored checkpoint keeps their
+// count but not their mass; counted, they made the grain counts disagree by one per escape.
+TEST(InfillingLedger, BooksOnlyTheRunsOwnEscapes) {
+  namespace dt = erosim::dem::test;
+  auto s = dt::settings(dt::model("hertz", "none", "none"), 1e-5, {0, 0, 0}, 0.05);
+  s.warn_on_escape = false;
+  const auto materials = dt::table(dt::material(1e7, 0.3, 2650));
+  erosim::dem::Simulation prep(materials, s);
+  for (int i = 0; i < 10; ++i) prep.particles().add({0.008 * (i - 5), 0, 0}, 1e-3, 2650, 0);
+  prep.particles().add({0.049, 0, 0}, 1e-3, 2650, 0, {100, 0, 0});  // leaves at once
+  prep.setup();
+  for (int k = 0; k < 100; ++k) prep.step();
+  ASSERT_EQ(prep.removed_particles(), 1u);
+  erosim::dem::Simulation run(materials, s);
+  run.restore(prep.checkpoint());
+  ASSERT_EQ(run.removed_particles(), 1u);  // the count comes with the checkpoint, the mass does not
+  ASSERT_DOUBLE_EQ(run.removed_mass(), 0.0);
+
+  const auto c = erosim::core::Config::from_string("[geometry]\nkind = \"infill_channel\"\n");
+  const auto rig = erosim::rigs::make_coupled_rig(c.root());
+  const cases::CoupledFeeds feeds({}, *rig, 1.0, materials, run);
+  auto l = feeds.ledger(run);
+  EXPECT_EQ(l.initial_count, 10u);
+  EXPECT_EQ(l.removed_count, 0u);
+  EXPECT_TRUE(l.closes(feeds.smallest_grain_mass()));
+  const double one = run.particles().mass[0];
+  run.particles().v[0] = {0, 0, 100};  // this one leaves during the run (upwards, past no grain)
+  for (int k = 0; k < 100; ++k) run.step();
+  l = feeds.ledger(run);
+  EXPECT_EQ(l.removed_count, 1u);
+  EXPECT_NEAR(l.removed, one, 1e-18);
+  EXPECT_EQ(l.in_domain_count + l.removed_count, l.initial_count);
+  EXPECT_LE(std::abs(l.imbalance()), 1e-18);
+  EXPECT_TRUE(l.closes(feeds.smallest_grain_mass()));
 }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <string>
 
 #include "cli_test_util.hpp"
@@ -83,6 +84,30 @@ TEST(InfillingCase, WritesTheRunsTheHydrographAndAClosedLedger) {
   // the analytical model beside it, for the same field hole
   EXPECT_TRUE(s["analytic"].find("infill_mass_kg"));
   EXPECT_GT(s["hole"]["field_volume_m3"].as_double(), 0);
+}
+
+// A feed in the infilling channel (issue 15: the coupled cases' feeds and ledger): 200 grains/s of
+// 4 mm at the inlet, 10 per run of 0.05 s, each run's ledger closing with them.
+TEST(InfillingCase, AFeedAtTheInletIsBookedInEveryRunsLedger) {
+  const auto r = run_case(tiny() +
+                          "[[feed]]\nat = \"inlet\"\nnumber_rate_per_s = 200\ndiameter_m = 0.004\n"
+                          "material = \"sand\"\n");
+  ASSERT_EQ(r.cli.code, 0) << r.cli.err;
+  auto s = erosim::core::Json::parse(slurp(r.out / "summary.json"));
+  double inserted = 0;
+  for (auto run : s["runs"].as_array()) {
+    EXPECT_EQ(run["inserted_grains"].as_double(), 10);
+    erosim::core::Json feed = run["feed"]["feeds"].as_array().at(0);
+    EXPECT_EQ(feed["inserted_grains"].as_double(), 10);
+    inserted += run["inserted_kg"].as_double();
+  }
+  auto ml = s["mass_ledger"];
+  EXPECT_NEAR(ml["inserted_kg"].as_double(), inserted, 1e-15);
+  EXPECT_NEAR(inserted, 20 * 2650 * std::numbers::pi / 6 * std::pow(0.004, 3), 1e-12);
+  EXPECT_TRUE(ml["closes_to_one_grain"].as_bool());
+  std::string header;
+  for (const auto& row : read_csv_rows(r.out / "mass_ledger.csv", header))
+    EXPECT_LE(std::abs(row[2] + row[3] - row[4] - row[5]), ml["one_grain_kg"].as_double());
 }
 
 // The summary's integral is the runs' rates times the time the hydrograph spends at each velocity

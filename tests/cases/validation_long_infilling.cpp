@@ -12,6 +12,8 @@
 //   - issue 15: every run's mass ledger closes to one grain.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -98,5 +100,68 @@ TEST(ValidationInfilling, D50TrendShallowHoleAndLedgers) {
   for (Json r : {a, b, s}) {
     EXPECT_LE(r["mass_ledger"]["imbalance_kg"].as_double(), r["mass_ledger"]["one_grain_kg"].as_double());
     EXPECT_TRUE(r["mass_ledger"]["closes_to_one_grain"].as_bool());
+  }
+}
+
+// §5.2.3–5.2.6 and §6.5.2 on the same reduced channel: "with the increase of rolling resistance and
+// static friction coefficients, the mass of infilling and the percent of infilling to the hole
+// volume decreases"; cohesion has a "significant effect on decreasing the mass of infilling"; "an
+// increase of porosity ... leads to the increase of mass of infilling and its percent". Five runs
+// of the 2 mm bed, each changing one thing against the base (Table 5-1: mu 0.5, mu_r 0.1, no
+// cohesion, poured at mu 0.5):
+//   - rolling resistance mu_r 0.3;
+//   - sliding friction mu 0.8, poured at 0.5 (so that the bed's packing is the base's);
+//   - linear cohesion c' = w / (2R) = 100 Pa (eq. 5-1; w = 0.2 J/m^2 for R = 1 mm), the low end of
+//     §5.1.6's 0-5 kPa;
+//   - a denser bed: poured at mu 0.1 (§5.2.5's porosity trend, from below).
+// The reference gives directions, not magnitudes: each is asserted as a direction of the mass and of
+// the percentage, and our ratio and its Poisson counting uncertainty are printed for the record.
+TEST(ValidationInfilling, FrictionRollingResistanceCohesionAndPorosityTrends) {
+  const fs::path dir = erosim::test::test_scratch_dir("erosim_validation_infilling_trends");
+  const std::string base = q(std::string(EROSIM_SOURCE_DIR) + "/cases/infilling/reduced_trends.toml");
+  auto run = [&](const std::string& name, const std::string& sets) -> std::optional<Json> {
+    const fs::path out = dir / name;
+    const auto r = run_erosim("run " + base + " -o " + q(out) + " --threads 1 --no-plots " + sets);
+    EXPECT_EQ(r.code, 0) << name << ": " << r.err;
+    if (r.code != 0) return std::nullopt;
+    return Json::parse(slurp(out / "summary.json"));
+  };
+  const auto ref = run("base", "");
+  const auto rolling = run("rolling_0.3", "--set 'material[1].rolling_friction=0.3'");
+  const auto friction =
+      run("friction_0.8", "--set 'material[1].friction=0.8' --set sample.deposition_friction=0.5");
+  const auto cohesion = run("cohesion_100pa",
+                            "--set 'contact.cohesion=\"linear\"' "
+                            "--set 'material[1].cohesion_work_j_per_m2=0.2'");
+  const auto dense = run("dense", "--set sample.deposition_friction=0.1");
+  ASSERT_TRUE(ref && rolling && friction && cohesion && dense);
+  Json b = *ref;
+  print("base (mu 0.5, mu_r 0.1)", b);
+  // the grains caught over the three runs: the Poisson uncertainty of a ratio of two counts
+  auto grains = [](Json s) {
+    double n = 0;
+    for (auto r : s["runs"].as_array()) n += std::max(0.0, r["grains_entering"].as_double());
+    return n;
+  };
+  const double nb = grains(b);
+  struct Trend {
+    const char* name;
+    Json s;
+    bool falls;  // the reference: the mass and the percentage fall against the base
+  };
+  for (const Trend& t : {Trend{"mu_r 0.3", *rolling, true}, Trend{"mu 0.8 (poured at 0.5)", *friction, true},
+                         Trend{"cohesion c' = 100 Pa", *cohesion, true},
+                         Trend{"denser bed (poured at mu 0.1)", *dense, true}}) {
+    Json s = t.s;
+    print(t.name, s);
+    const double mass = s["infill_mass_kg"].as_double() / b["infill_mass_kg"].as_double();
+    const double percent = s["infill_percent"].as_double() / b["infill_percent"].as_double();
+    const double n = grains(s);
+    const double sigma = n > 0 && nb > 0 ? mass * std::sqrt(1 / n + 1 / nb) : 0;
+    std::printf("%s / base: mass %.3f (+- %.3f counting), percentage %.3f; porosity %.3f against %.3f\n",
+                t.name, mass, sigma, percent, s["bed_porosity"].as_double(), b["bed_porosity"].as_double());
+    EXPECT_EQ(mass < 1.0, t.falls) << t.name << ": mass ratio " << mass;
+    EXPECT_EQ(percent < 1.0, t.falls) << t.name << ": percentage ratio " << percent;
+    EXPECT_TRUE(s["mass_ledger"]["closes_to_one_grain"].as_bool()) << t.name;
   }
 }

@@ -1,9 +1,11 @@
 // Grain feeds, the mass ledger and the plane flux meter (cfddem/grain_feed.hpp, issue 15): the
-// inserted mass against rate x time to one grain, concentration = c Q, the number rate, no overlap,
-// the backlog of a full region inserted later (never dropped), the fluid velocity as the initial
-// velocity, the feed window, and the engine keeping the contact history of the grains already there.
+// inserted mass against rate x time to one grain, concentration = c Q (through a ramped inlet: c
+// times the flow that passed), the number rate, no overlap, the backlog of a full region inserted later
+// (never dropped), the fluid velocity as the initial velocity, the feed window, and the engine keeping the
+// contact history of the grains already there.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -72,6 +74,27 @@ TEST(GrainFeed, ConcentrationIsAMassRateOfTheVolumeFlow) {
   spec.rate = 5.0;
   spec.volume_flow = 0;
   EXPECT_THROW(GrainFeed{spec}, std::invalid_argument);
+}
+
+TEST(GrainFeed, AConcentrationFollowsARampedInflow) {
+  // an inlet ramped from rest over 0.1 s: the feed owes c times the flow that passed,
+  // c Q (0.2 - 0.1 / 2), not c times the full flow for the whole 0.2 s
+  auto sim = empty_box();
+  const double d = 1e-3, c = 5.0, ramp = 0.1;
+  auto spec = one_size(d, FeedRate::concentration, c);
+  spec.volume_flow = 1e-3;  // m^3/s at the full inflow
+  spec.volume_flow_at = [q = spec.volume_flow, ramp](double t) { return q * std::min(1.0, t / ramp); };
+  GrainFeed feed(spec);
+  EXPECT_DOUBLE_EQ(feed.mass_rate(), c * spec.volume_flow);       // quoted at the full inflow
+  for (int k = 1; k <= 50; ++k) feed.feed(sim, k * 1e-3, still);  // halfway up the ramp
+  const double m = grain_mass(d),
+               at_half = c * spec.volume_flow * 0.05 * 0.05 / (2 * ramp);  // c Q t^2/(2 T_r)
+  EXPECT_LE(feed.inserted_mass(), at_half + 1e-15);
+  EXPECT_GT(feed.inserted_mass(), at_half - m);
+  for (int k = 51; k <= 200; ++k) feed.feed(sim, k * 1e-3, still);
+  const double owed = c * spec.volume_flow * (0.2 - 0.5 * ramp);
+  EXPECT_LE(feed.inserted_mass(), owed + 1e-12);
+  EXPECT_GT(feed.inserted_mass(), owed - m);
 }
 
 TEST(GrainFeed, NumberRateCountsGrains) {

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -253,7 +254,15 @@ class CfdDemCase final : public CaseType {
         mesh_.n_cells(), sim.particles().size(), settings_.fluid_time_step, solver.substeps(), dem_dt_);
 
     // ---- feeds and the mass ledger ----
-    CoupledFeeds feeds(feed_inputs_, *rig_, inlet_velocity_, materials_, sim);
+    // a concentration feed follows the inflow through a ramp or a velocity history (c of the flow
+    // that is there, not of the full flow)
+    std::function<double(double)> inflow_at;
+    double full_inflow = inlet_velocity_;
+    if (!history_ && (ramp_time_ > 0 || velocity_history_))
+      inflow_at = [this](double t) { return inlet_at(t); };
+    if (velocity_history_)  // a history that starts from rest still carries its feed later
+      for (double u : velocity_history_->value) full_inflow = std::max(full_inflow, std::abs(u));
+    CoupledFeeds feeds(feed_inputs_, *rig_, full_inflow, materials_, sim, inflow_at);
     if (ctx.out) feeds.open_ledger_csv(ctx.out->path("mass_ledger.csv"));
 
     // ---- outputs ----

@@ -96,16 +96,23 @@ std::vector<FeedInput> read_feeds(const core::Section& root, const dem::Material
 
 CoupledFeeds::CoupledFeeds(const std::vector<FeedInput>& inputs, const rigs::CoupledRig& rig,
                            double bulk_velocity, const dem::MaterialTable& materials,
-                           const dem::Simulation& sim)
+                           const dem::Simulation& sim, std::function<double(double)> bulk_velocity_at)
     : inputs_(inputs), warned_(inputs.size(), 0) {
   const auto& p = sim.particles();
   initial_count_ = p.size();
+  // grains that escaped before (a restored checkpoint keeps their count) are not this run's
+  removed_count_at_start_ = sim.removed_particles();
+  removed_mass_at_start_ = sim.removed_mass();
   smallest_mass_ = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < p.size(); ++i) {
     initial_mass_ += p.mass[i];
     smallest_mass_ = std::min(smallest_mass_, p.mass[i]);
   }
   volume_flow_ = std::abs(bulk_velocity) * rig.inlet_area();
+  if (bulk_velocity_at)
+    volume_flow_at_ = [u = std::move(bulk_velocity_at), area = rig.inlet_area()](double t) {
+      return std::abs(u(t)) * area;
+    };
   for (const auto& in : inputs_) {
     const auto& f = in.table;
     const auto& mat = materials[in.grains.material];
@@ -115,6 +122,7 @@ CoupledFeeds::CoupledFeeds(const std::vector<FeedInput>& inputs, const rigs::Cou
     s.kind = in.kind;
     s.rate = in.rate;
     s.volume_flow = volume_flow_;
+    s.volume_flow_at = volume_flow_at_;
     const auto& g = in.grains;
     if (g.gsd) {
       const auto gsd = *g.gsd;
@@ -175,8 +183,8 @@ cfddem::MassLedger CoupledFeeds::ledger(const dem::Simulation& sim, double sink_
   l.initial = initial_mass_;
   l.initial_count = initial_count_;
   for (const auto& f : feeds_) l.inserted += f.inserted_mass(), l.inserted_count += f.inserted_count();
-  l.removed = sim.removed_mass() + sink_mass;
-  l.removed_count = sim.removed_particles() + sink_count;
+  l.removed = sim.removed_mass() - removed_mass_at_start_ + sink_mass;
+  l.removed_count = sim.removed_particles() - removed_count_at_start_ + sink_count;
   const auto& p = sim.particles();
   l.in_domain_count = p.size();
   for (std::size_t i = 0; i < p.size(); ++i) l.in_domain += p.mass[i];
@@ -195,14 +203,16 @@ void CoupledFeeds::after_step(const dem::Simulation& sim, double t) {
     plane_started_ = true;
     plane_mass_at_from_ = plane_->net_mass();
     plane_from_ = t;
+  } else if (plane_started_) {
+    plane_volume_ += 0.5 * (flow_at(plane_last_) + flow_at(t)) * (t - plane_last_);  // trapezoid
   }
   plane_last_ = t;
 }
 
 double CoupledFeeds::measured_concentration() const {
-  if (!plane_ || !plane_started_ || !(plane_last_ > plane_from_) || !(volume_flow_ > 0))
+  if (!plane_ || !plane_started_ || !(plane_last_ > plane_from_) || !(plane_volume_ > 0))
     return std::numeric_limits<double>::quiet_NaN();
-  return (plane_->net_mass() - plane_mass_at_from_) / (volume_flow_ * (plane_last_ - plane_from_));
+  return (plane_->net_mass() - plane_mass_at_from_) / plane_volume_;
 }
 
 double CoupledFeeds::set_concentration() const {

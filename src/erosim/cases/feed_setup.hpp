@@ -14,6 +14,7 @@
 //
 // The ledger: in the domain + removed (out of the domain, through the outlet, or taken by a sink)
 // = initial + inserted, written as mass_ledger.csv at every output and into summary.json.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -57,9 +58,13 @@ void check_feed_time_step(const std::vector<FeedInput>& inputs, const dem::Mater
 class CoupledFeeds {
  public:
   /// `sim` holds the initial grains (booked as the ledger's initial mass). Throws an InputError
-  /// naming the key when a feed's concentration does not fit in the flow.
+  /// naming the key when a feed's concentration does not fit in the flow. `bulk_velocity_at` (m/s
+  /// at time t; optional): the inflow when it varies (an [inlet] ramp_time_s or a velocity
+  /// history), which a concentration feed and the measured concentration then follow;
+  /// `bulk_velocity` is the full inflow the set concentration is quoted at.
   CoupledFeeds(const std::vector<FeedInput>& inputs, const rigs::CoupledRig& rig, double bulk_velocity,
-               const dem::MaterialTable& materials, const dem::Simulation& sim);
+               const dem::MaterialTable& materials, const dem::Simulation& sim,
+               std::function<double(double)> bulk_velocity_at = {});
 
   bool empty() const { return feeds_.empty(); }
   /// Inserts what is due at time t (after the coupled step that reached t).
@@ -77,10 +82,12 @@ class CoupledFeeds {
   void measure_concentration_at(double x, double from);
   /// Called after each coupled step: updates the plane meter.
   void after_step(const dem::Simulation& sim, double t);
-  /// Measured flux concentration (kg/m^3 = g/L) of all feeds over [from, t_last]; NaN before.
+  /// Measured flux concentration (kg/m^3 = g/L) of all feeds over [from, t_last]: their net mass
+  /// across the plane over the volume of flow (Q times the time, or its integral when the inflow
+  /// varies); NaN before.
   double measured_concentration() const;
-  double set_concentration() const;  ///< kg/m^3: the sum of the feeds' mass rates / Q
-  double volume_flow() const { return volume_flow_; }
+  double set_concentration() const;                    ///< kg/m^3: the sum of the feeds' mass rates / Q
+  double volume_flow() const { return volume_flow_; }  ///< m^3/s at the full inflow
 
   /// Opens mass_ledger.csv (`name`) in `dir` and writes a row per call of write_ledger.
   void open_ledger_csv(const std::filesystem::path& file);
@@ -102,10 +109,15 @@ class CoupledFeeds {
   std::vector<cfddem::GrainFeed> feeds_;
   double initial_mass_ = 0;
   std::size_t initial_count_ = 0;
+  std::size_t removed_count_at_start_ = 0;  ///< escapes booked before this run (a restored count)
+  double removed_mass_at_start_ = 0;
   double smallest_mass_ = 0;
   double volume_flow_ = 0;
+  std::function<double(double)> volume_flow_at_;  ///< m^3/s at time t (empty: volume_flow_)
+  double flow_at(double t) const { return volume_flow_at_ ? volume_flow_at_(t) : volume_flow_; }
   std::unique_ptr<cfddem::PlaneMassFlux> plane_;
   double plane_from_ = 0, plane_last_ = 0, plane_mass_at_from_ = 0;
+  double plane_volume_ = 0;  ///< m^3 of flow through the inlet since plane_from_
   bool plane_started_ = false;
   std::unique_ptr<core::CsvWriter> csv_;
   double max_imbalance_ = 0;

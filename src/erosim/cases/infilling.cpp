@@ -107,36 +107,4 @@ std::vector<double> cumulative_mass(const std::vector<double>& t, const std::vec
   return m;
 }
 
-GrainMassLedger::GrainMassLedger(const dem::Particles& p) {
-  std::int64_t max_id = -1;
-  for (auto id : p.id) max_id = std::max(max_id, id);
-  mass_by_id_.assign(static_cast<std::size_t>(max_id + 1), 0.0);
-  present_.assign(mass_by_id_.size(), 0);
-  seen_.assign(mass_by_id_.size(), 0);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const auto id = static_cast<std::size_t>(p.id[i]);
-    mass_by_id_[id] = p.mass[i];
-    present_[id] = 1;
-    initial_ += p.mass[i];
-  }
-  in_domain_ = initial_;
-  mean_mass_ = p.size() ? initial_ / static_cast<double>(p.size()) : 0.0;
-}
-
-void GrainMassLedger::update(const dem::Particles& p) {
-  std::fill(seen_.begin(), seen_.end(), 0);
-  in_domain_ = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    in_domain_ += p.mass[i];
-    const auto id = static_cast<std::size_t>(p.id[i]);
-    if (id < seen_.size()) seen_[id] = 1;
-  }
-  for (std::size_t id = 0; id < present_.size(); ++id)
-    if (present_[id] && !seen_[id]) {
-      present_[id] = 0;
-      removed_ += mass_by_id_[id];
-      ++removed_grains_;
-    }
-}
-
 }  // namespace erosim::cases

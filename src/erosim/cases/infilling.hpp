@@ -1,11 +1,10 @@
 #pragma once
 // The pieces of the `infilling` case type (dissertation §5.2; issue 15 part 3) that are tested on
-// their own: the receding hydrograph and its integration, and the grain mass ledger of a coupled run.
-#include <cstdint>
+// their own: the receding hydrograph and its integration. (Its mass ledger is the coupled cases'
+// own, feed_setup.hpp.)
 #include <vector>
 
 #include "erosim/core/config.hpp"
-#include "erosim/dem/particles.hpp"
 
 namespace erosim::cases {
 
@@ -32,30 +31,5 @@ std::vector<double> node_durations(const std::vector<double>& time_s);
 /// The cumulative mass (kg) at each node of the rate (kg/s) known at the nodes: the trapezoid rule,
 /// 0 at the first node; its last value is sum_i rate_i node_durations_i.
 std::vector<double> cumulative_mass(const std::vector<double>& time_s, const std::vector<double>& rate);
-
-/// The mass ledger of a run with no grain source (issue 15: "in the domain + removed = initial +
-/// inserted"): the grains present at the start are the initial mass; a grain that is gone at an
-/// update (left the DEM domain through the outlet, or escaped it anywhere) is removed with the mass it
-/// had; the in-domain mass is summed over the grains present. The two are counted independently, so
-/// the imbalance initial + inserted - removed - in_domain is a check, not an identity.
-class GrainMassLedger {
- public:
-  explicit GrainMassLedger(const dem::Particles& p);
-  /// Counts the grains gone since the last update as removed; sums the grains present.
-  void update(const dem::Particles& p);
-  double initial_kg() const { return initial_; }
-  double inserted_kg() const { return 0.0; }
-  double removed_kg() const { return removed_; }
-  double in_domain_kg() const { return in_domain_; }
-  double imbalance_kg() const { return initial_ + inserted_kg() - removed_ - in_domain_; }
-  std::size_t removed_grains() const { return removed_grains_; }
-  double mean_grain_mass_kg() const { return mean_mass_; }
-
- private:
-  std::vector<double> mass_by_id_;  ///< the mass of every initial grain, by id (0: none)
-  std::vector<unsigned char> present_, seen_;
-  double initial_ = 0, removed_ = 0, in_domain_ = 0, mean_mass_ = 0;
-  std::size_t removed_grains_ = 0;
-};
 
 }  // namespace erosim::cases

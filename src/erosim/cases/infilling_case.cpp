@@ -15,9 +15,12 @@
 //      mass x mass_scale (30: the 3 m channel, §5.2), the hole's section x length_scale^2 and its
 //      width x mass_scale; the percentage of the hole's volume the infill fills at the bed's
 //      porosity (step 5): 100 M / (rho_s (1 - n) V_hole);
-//   5. beside it the analytical model (geotech/infill.hpp, §2.6.1, horizontal deposition only: the
-//      rig has no suspended feed) for the same field hole, bed and hydrograph;
-//   6. the grain mass ledger of every run (initial = in the domain + removed; infilling.hpp).
+//   5. beside it the analytical model (geotech/infill.hpp, §2.6.1, horizontal deposition only) for
+//      the same field hole, bed and hydrograph;
+//   6. optional grain feeds ([[feed]], feed_setup.hpp: bed load or suspended grains brought in at the
+//      inlet or in a region) and the mass ledger of every run, the coupled cases' own (in the
+//      domain + removed = initial + inserted). A fed grain in the hole counts as infill; one on the
+//      bed does not offset the bed's loss.
 #include <fmt/format.h>
 #include <omp.h>
 
@@ -30,6 +33,7 @@
 #include "erosim/cases/case_type.hpp"
 #include "erosim/cases/case_util.hpp"
 #include "erosim/cases/coupled_setup.hpp"
+#include "erosim/cases/feed_setup.hpp"
 #include "erosim/cases/infilling.hpp"
 #include "erosim/cases/sample_bed.hpp"
 #include "erosim/cfd/fv_mesh.hpp"
@@ -51,7 +55,8 @@ using dem::Vec3;
 
 /// One ledger line: at time t of the run at `velocity`.
 struct LedgerRow {
-  double velocity = 0, time = 0, initial = 0, removed = 0, in_domain = 0, imbalance = 0, hole = 0;
+  double velocity = 0, time = 0, initial = 0, inserted = 0, removed = 0, in_domain = 0, imbalance = 0,
+         hole = 0;
 };
 
 /// What one velocity run measured.
@@ -61,9 +66,11 @@ struct RunResult {
   std::size_t hole_grains_start = 0, hole_grains_end = 0;
   double rate = 0;           // kg/s into the hole
   double bed_mass_lost = 0;  // kg: bed grains whose centre left the bed box
-  double initial = 0, removed = 0, in_domain = 0, imbalance = 0, worst_imbalance = 0;
-  std::size_t removed_grains = 0;
+  double initial = 0, inserted = 0, removed = 0, in_domain = 0, imbalance = 0, worst_imbalance = 0;
+  std::size_t removed_grains = 0, inserted_grains = 0;
+  bool ledger_closes = true;  // counts exact and mass to half the smallest grain at every output
   std::vector<LedgerRow> ledger;
+  core::Json feed;  // the feeds' summary (null without feeds)
   double wall_time = 0;
 };
 
@@ -102,6 +109,8 @@ class InfillingCase final : public CaseType {
     materials_ = read_materials(root);
     contact_ = read_contact_model(root);
     bed_spec_ = read_sample_bed(root.section("sample"), materials_, bed_);
+    feed_inputs_ = read_feeds(root, materials_, *rig_);
+    check_feed_time_step(feed_inputs_, materials_, dem_dt_);
     grain_density_ = materials_[bed_spec_.grains.material].density;
     const double dmax = bed_spec_.grains.max_diameter();
 
@@ -224,16 +233,20 @@ class InfillingCase final : public CaseType {
     r.removed_grains = static_cast<std::size_t>(j["removed_grains"].as_double());
     r.imbalance = j["imbalance_kg"].as_double();
     r.wall_time = j["wall_time_s"].as_double();
+    r.inserted = j["inserted_kg"].as_double();
+    r.inserted_grains = static_cast<std::size_t>(j["inserted_grains"].as_double());
+    if (const auto* f = j.find("feed")) r.feed = *f;
     auto ml = s["mass_ledger"];
     r.initial = ml["initial_kg"].as_double();
     r.in_domain = ml["in_domain_kg"].as_double();
     r.worst_imbalance = ml["imbalance_kg"].as_double();
+    r.ledger_closes = ml["closes_to_one_grain"].as_bool();
     one_grain_ = ml["one_grain_kg"].as_double();
     const auto t = core::CsvTable::read(dir / "mass_ledger.csv");
     for (std::size_t i = 0; i < t.rows(); ++i)
       r.ledger.push_back({velocity, t.column("time_s")[i], t.column("initial_kg")[i],
-                          t.column("removed_kg")[i], t.column("in_domain_kg")[i], t.column("imbalance_kg")[i],
-                          t.column("hole_mass_kg")[i]});
+                          t.column("inserted_kg")[i], t.column("removed_kg")[i], t.column("in_domain_kg")[i],
+                          t.column("imbalance_kg")[i], t.column("hole_mass_kg")[i]});
     core::log_info("infilling: v = {:.3g} m/s: {:.4g} kg into the hole, {:.3g} kg/s", velocity,
                    r.hole_mass_end - r.hole_mass_start, r.rate);
     return r;
@@ -262,16 +275,19 @@ class InfillingCase final : public CaseType {
     if (cs.turbulence != "laminar") cs.turbulence_velocity = r.velocity;
     cs.key = "coupling.drag";
     cfddem::CoupledSolver solver(mesh_, flow, *sim, cs);
-    GrainMassLedger ledger(sim->particles());
+    // the ledger (and the feeds, if any): every grain of the bed is the initial mass
+    CoupledFeeds feeds(feed_inputs_, *rig_, r.velocity, materials_, *sim);
+    if (!feeds.empty()) feeds.measure_concentration_at(bed_.lo.x, startup_ + bed_.lo.x / r.velocity);
     double bed_mass0 = 0;  // every grain starts in the bed (the prepared bed is struck off flush)
     for (std::size_t i = 0; i < sim->particles().size(); ++i) bed_mass0 += sim->particles().mass[i];
-    r.initial = ledger.initial_kg();
+    one_grain_ = feeds.smallest_grain_mass();
     const auto sample = [&](double t) {
-      ledger.update(sim->particles());
+      const auto l = feeds.ledger(*sim);
       const auto [hm, hn] = in_hole(sim->particles());
-      r.ledger.push_back({r.velocity, t, ledger.initial_kg(), ledger.removed_kg(), ledger.in_domain_kg(),
-                          ledger.imbalance_kg(), hm});
-      r.worst_imbalance = std::max(r.worst_imbalance, std::abs(ledger.imbalance_kg()));
+      r.ledger.push_back({r.velocity, t, l.initial, l.inserted, l.removed, l.in_domain, l.imbalance(), hm});
+      r.worst_imbalance = std::max(r.worst_imbalance, std::abs(l.imbalance()));
+      r.ledger_closes = r.ledger_closes && l.closes(one_grain_);
+      feeds.warn_shortfall(t);
       return std::pair{hm, hn};
     };
     std::tie(r.hole_mass_start, r.hole_grains_start) = sample(0.0);
@@ -283,6 +299,10 @@ class InfillingCase final : public CaseType {
     for (std::int64_t s = 1; s <= n_steps; ++s) {
       solver.step();
       const double t = static_cast<double>(s) * dtf;
+      if (!feeds.empty()) {
+        feeds.after_step(*sim, t);
+        feeds.feed(*sim, solver, t);
+      }
       const bool at_startup = !started && t >= startup_ - 0.5 * dtf;
       if (at_startup || t >= next_output - 0.5 * dtf || s == n_steps) {
         const auto [hm, hn] = sample(t);
@@ -298,14 +318,25 @@ class InfillingCase final : public CaseType {
     const auto& p = sim->particles();
     for (std::size_t i = 0; i < p.size(); ++i) {
       const auto& x = p.x[i];
-      if (x.x >= bed_.lo.x && x.x <= bed_.hi.x && x.z <= bed_.hi.z) bed_mass += p.mass[i];
+      if (x.x >= bed_.lo.x && x.x <= bed_.hi.x && x.z <= bed_.hi.z && !feeds.fed(p.id[i]))
+        bed_mass += p.mass[i];
     }
     r.bed_mass_lost = bed_mass0 - bed_mass;
-    r.removed = ledger.removed_kg();
-    r.in_domain = ledger.in_domain_kg();
-    r.imbalance = ledger.imbalance_kg();
-    r.removed_grains = ledger.removed_grains();
-    one_grain_ = ledger.mean_grain_mass_kg();
+    const auto l = feeds.ledger(*sim);
+    r.initial = l.initial;
+    r.inserted = l.inserted, r.inserted_grains = l.inserted_count;
+    r.removed = l.removed;
+    r.in_domain = l.in_domain;
+    r.imbalance = l.imbalance();
+    r.removed_grains = l.removed_count;
+    if (!feeds.empty()) {
+      core::Json j = core::Json::object();
+      feeds.summarise(j, *sim);
+      r.feed = j["feed"];
+    }
+    if (!r.ledger_closes)
+      core::log_warning("infilling: v = {:.3g} m/s: the mass ledger does not close ({:.3g} kg off)",
+                        r.velocity, r.worst_imbalance);
     core::log_info("infilling: v = {:.3g} m/s phase profile: {}", r.velocity, solver.timers().profile());
     if (ctx.out && write_vtk_)
       write_coupled_vtk(ctx, mesh_, *sim, flow, solver, fmt::format("v{:02d}", k + 1));
@@ -377,9 +408,12 @@ class InfillingCase final : public CaseType {
           static_cast<double>(r.hole_grains_end) - static_cast<double>(r.hole_grains_start);
       j["rate_kg_per_s"] = r.rate;
       j["bed_mass_lost_kg"] = r.bed_mass_lost;
+      j["inserted_kg"] = r.inserted;
+      j["inserted_grains"] = r.inserted_grains;
       j["removed_kg"] = r.removed;
       j["removed_grains"] = r.removed_grains;
       j["imbalance_kg"] = r.imbalance;
+      if (!r.feed.is_null()) j["feed"] = r.feed;
       j["wall_time_s"] = r.wall_time;
       table.push_back(j);
     }
@@ -403,17 +437,18 @@ class InfillingCase final : public CaseType {
     out["analytic"] = an;
     // the ledger: every run's, summed; the imbalance the largest at any output of any run
     core::Json ml = core::Json::object();
-    double initial = 0, removed = 0, in_domain = 0, worst = 0;
+    double initial = 0, inserted = 0, removed = 0, in_domain = 0, worst = 0;
+    bool closes = true;
     for (const auto& r : runs)
-      initial += r.initial, removed += r.removed, in_domain += r.in_domain,
-          worst = std::max(worst, r.worst_imbalance);
+      initial += r.initial, inserted += r.inserted, removed += r.removed, in_domain += r.in_domain,
+          worst = std::max(worst, r.worst_imbalance), closes = closes && r.ledger_closes;
     ml["initial_kg"] = initial;
-    ml["inserted_kg"] = 0.0;
+    ml["inserted_kg"] = inserted;
     ml["removed_kg"] = removed;
     ml["in_domain_kg"] = in_domain;
     ml["imbalance_kg"] = worst;
     ml["one_grain_kg"] = one_grain_;
-    ml["closes_to_one_grain"] = worst <= one_grain_;
+    ml["closes_to_one_grain"] = closes;
     ml["scope"] =
         "sum over the runs; imbalance: the largest |initial + inserted - removed - in domain| at any output";
     out["mass_ledger"] = ml;
@@ -440,14 +475,15 @@ class InfillingCase final : public CaseType {
                          mf, percent(mf), ma, percent(ma)});
                 }
               });
-    write_csv(*ctx.out, "mass_ledger.csv",
-              {"velocity_m_per_s", "time_s", "initial_kg", "inserted_kg", "removed_kg", "in_domain_kg",
-               "imbalance_kg", "hole_mass_kg"},
-              [&](core::CsvWriter& w) {
-                for (const auto& r : runs)
-                  for (const auto& l : r.ledger)
-                    w.row({l.velocity, l.time, l.initial, 0.0, l.removed, l.in_domain, l.imbalance, l.hole});
-              });
+    write_csv(
+        *ctx.out, "mass_ledger.csv",
+        {"velocity_m_per_s", "time_s", "initial_kg", "inserted_kg", "removed_kg", "in_domain_kg",
+         "imbalance_kg", "hole_mass_kg"},
+        [&](core::CsvWriter& w) {
+          for (const auto& r : runs)
+            for (const auto& l : r.ledger)
+              w.row({l.velocity, l.time, l.initial, l.inserted, l.removed, l.in_domain, l.imbalance, l.hole});
+        });
     plot(ctx, runs, model_mass, analytic_mass);
     return out;
   }
@@ -504,6 +540,7 @@ class InfillingCase final : public CaseType {
   dem::MaterialTable materials_;
   dem::ContactModel contact_;
   SampleBedSpec bed_spec_;
+  std::vector<FeedInput> feed_inputs_;
   RecedingHydrograph hydrograph_;
   std::vector<double> velocities_;
   geotech::InfillParameters analytic_;
@@ -546,11 +583,12 @@ void register_infilling_case(CaseRegistry& r) {
   params.insert(params.end(), own.begin(), own.end());
   const auto sample = sample_bed_params("bed");
   params.insert(params.end(), sample.begin(), sample.end());
+  params = with_feed_params(std::move(params));
   r.add({.name = "infilling",
          .doc = "CFD-DEM infilling of a scour hole as a flood recedes: one coupled run per hydrograph "
                 "velocity, the "
                 "mass entering the hole, integrated over the hydrograph and scaled to the field, beside the "
-                "analytical model; a grain mass ledger",
+                "analytical model; optional grain feeds and a grain mass ledger",
          .params = params,
          .reference = "dissertation §5.2 (Figs 5-36..5-47), §6.5.2; SPEC §9; issue 15"},
         [] { return std::make_unique<InfillingCase>(); });

@@ -73,10 +73,27 @@ double GrainFeed::backlog_mass() const {
   return spec_.kind == FeedRate::number_rate ? due_ * mean_grain_mass_ : due_;
 }
 
+double GrainFeed::mass_due(double t0, double t1) const {
+  const double dt = t1 - t0;
+  switch (spec_.kind) {
+    case FeedRate::mass_rate:
+      return spec_.rate * dt;
+    case FeedRate::number_rate:
+      return spec_.rate * dt;  // grains
+    case FeedRate::concentration:
+      if (!spec_.volume_flow_at) return spec_.rate * spec_.volume_flow * dt;
+      // c * integral of Q dt by the trapezoid over one coupled step: exact for a constant or linear
+      // inflow, and within the step's change of Q where a ramp ends inside it
+      return spec_.rate * 0.5 * (std::abs(spec_.volume_flow_at(t0)) + std::abs(spec_.volume_flow_at(t1))) *
+             dt;
+  }
+  return 0;
+}
+
 std::size_t GrainFeed::feed(dem::Simulation& sim, double t,
                             const std::function<dem::Vec3(const dem::Vec3&)>& fluid_velocity) {
   const double t0 = std::max(t_last_, spec_.start_time), t1 = std::min(t, spec_.end_time);
-  if (t1 > t0) due_ += (spec_.kind == FeedRate::number_rate ? spec_.rate : mass_rate()) * (t1 - t0);
+  if (t1 > t0) due_ += mass_due(t0, t1);
   t_last_ = std::max(t_last_, t);
   // the grains whose cost (mass, or one grain) fits in what is due, in the batch's order
   radii_.clear();

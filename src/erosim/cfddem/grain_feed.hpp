@@ -31,6 +31,10 @@ struct GrainFeedSpec {
   FeedRate kind = FeedRate::concentration;
   double rate = 0;         ///< kg/s, kg/m^3 (g/L) or 1/s, as `kind` says
   double volume_flow = 0;  ///< m^3/s of fluid through the feed (FeedRate::concentration)
+  /// m^3/s through the feed at time t (s), when the inflow varies: a start-up ramp or a velocity
+  /// history. A concentration feed then owes c times the integral of Q(t), so that a ramped inlet
+  /// carries c from its first step instead of c Q_full / Q(t). Empty: `volume_flow` throughout.
+  std::function<double(double)> volume_flow_at;
   /// Diameter (m) below which a mass fraction u of the fed grains lies (one size: a constant).
   dem::MassInverseCdf sizes;
   int material = 0;
@@ -51,11 +55,14 @@ class GrainFeed {
   /// for the grains of the steps before it that are still in the region.
   static constexpr double max_solid_fraction = 0.3;
 
-  double mass_rate() const;  ///< kg/s while the feed is on (number rate: times the mean grain mass)
+  /// kg/s while the feed is on at the full flow `volume_flow` (number rate: times the mean grain
+  /// mass)
+  double mass_rate() const;
   const GrainFeedSpec& spec() const { return spec_; }
 
   /// Inserts the grains due between the last call and time t (s): the due mass grows by
-  /// mass_rate dt while start_time <= t < end_time, and each grain whose mass fits in it is placed in
+  /// mass_rate dt while start_time <= t < end_time (a concentration with volume_flow_at: by c times
+  /// the trapezoidal integral of Q over the interval), and each grain whose mass fits in it is placed in
   /// the region without overlap (against every particle of `sim` and the grains placed with it), its
   /// velocity the fluid's at its centre. Grains that found no place stay due. Returns how many were
   /// inserted.
@@ -74,6 +81,7 @@ class GrainFeed {
 
  private:
   double grain_mass(double d) const;
+  double mass_due(double t0, double t1) const;  ///< kg (number rate: grains) owed over [t0, t1]
   double next_diameter();  ///< the next grain of the mass-sampled batch (refilled when used up)
 
   GrainFeedSpec spec_;
