@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iostream>
 #include <map>
+#include <string>
 
 #include "erosim/cases/case_type.hpp"
 #include "erosim/core/log.hpp"
@@ -18,6 +19,16 @@ std::vector<core::ModelInfo> all_models() {
 }
 
 namespace {
+/// A table cell of GitHub Markdown: a '|' in it (a range "none|linear") would end the cell.
+std::string cell(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
 void print_model(std::ostream& os, const core::ModelInfo& m, bool markdown) {
   if (markdown) {
     os << "### `" << m.name << "` (" << m.kind << ")\n\n" << m.doc << "\n\n";
@@ -25,10 +36,14 @@ void print_model(std::ostream& os, const core::ModelInfo& m, bool markdown) {
     if (!m.reference.empty()) os << "Reference: " << m.reference << "\n\n";
     if (!m.params.empty()) {
       os << "| parameter | unit | default | range | meaning |\n|---|---|---|---|---|\n";
-      for (const auto& p : m.params)
-        os << "| `" << p.name << "` | " << p.unit << " | "
-           << (p.default_value.empty() ? "required" : "`" + p.default_value + "`") << " | " << p.range
-           << " | " << p.doc << " |\n";
+      for (const auto& p : m.params) {
+        os << "| `" << p.name << "` | " << cell(p.unit) << " | ";
+        if (p.default_value.empty())
+          os << "required";
+        else
+          os << '`' << cell(p.default_value) << '`';
+        os << " | " << cell(p.range) << " | " << cell(p.doc) << " |\n";
+      }
       os << "\n";
     }
     return;
