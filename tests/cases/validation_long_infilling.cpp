@@ -1,8 +1,11 @@
 // The CFD-DEM infilling against the dissertation's trends (issue 15 part 3; dissertation §5.2.1,
 // §5.2.2, §5.2.9.2, §6.5.2; docs/validation.md §9 "Infilling by CFD-DEM"). The reduced channel
 // cases/infilling/reduced_trends.toml (a 40 mm channel, an 80 mm bed, a 20 mm hole at 30 deg, three
-// hydrograph velocities of 0.3 s), run three times: 2 mm sand, 5 mm sand, and the 2 mm bed before a
-// shallow 10 mm hole (0.3 m in the field). About 4 minutes of CPU on one core (9 min wall at load 6-7).
+// hydrograph velocities of 0.3 s). Two tests:
+//   D50TrendShallowHoleAndLedgers: 2 mm sand, 5 mm sand, and the 2 mm bed before a shallow 10 mm hole
+//   (0.3 m in the field); about 4 minutes of CPU on one core (9 min wall at load 6-7);
+//   FrictionRollingResistanceCohesionAndPorosityTrends: the 2 mm bed with mu, mu_r, cohesion and the
+//   packing changed one at a time (below); five runs, about 15 minutes of CPU.
 //
 //   - §6.5.2: "By increasing the mean grain size of particles, the mass of infilling (kg) and percent
 //     of infilling to the hole volume decreases": asserted (the direction; "the percent of infilling
