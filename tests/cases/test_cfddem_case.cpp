@@ -48,6 +48,13 @@ std::string tiny(
          particles + extra;
 }
 
+/// The tiny column over 0.02 s with its [inlet] table and [[feed]] tables.
+std::string column_with_feeds(const std::string& inlet, const std::string& feeds) {
+  return tiny("end_time_s = 0.02\nfluid_time_step_s = 1e-3\ndem_time_step_s = 2.5e-5\n",
+              "size_m = [0.012, 0.012, 0.024]\ncells = [2, 2, 4]\n", inlet,
+              "source = \"pack\"\ncount = 40\ndiameter_m = 0.002\nsettle_time_s = 0.03\n", feeds);
+}
+
 }  // namespace
 
 TEST(CfdDemCase, WritesTheOutputContract) {
@@ -254,10 +261,7 @@ concentration_g_per_l = 5
 diameter_m = 0.002
 start_s = 1.0
 )";
-  const CaseRun r =
-      run_case(tiny("end_time_s = 0.02\nfluid_time_step_s = 1e-3\ndem_time_step_s = 2.5e-5\n",
-                    "size_m = [0.012, 0.012, 0.024]\ncells = [2, 2, 4]\n", "velocity_m_per_s = 0.03\n",
-                    "source = \"pack\"\ncount = 40\ndiameter_m = 0.002\nsettle_time_s = 0.03\n", feeds));
+  const CaseRun r = run_case(column_with_feeds("velocity_m_per_s = 0.03\n", feeds));
   ASSERT_EQ(r.cli.code, 0) << r.cli.err;
   auto s = erosim::core::Json::parse(slurp(r.out / "summary.json"));
   auto feed = s["feed"]["feeds"].as_array();
@@ -285,10 +289,7 @@ region_m = [0.0, 0.0, 0.014, 0.012, 0.012, 0.022]
 concentration_g_per_l = 500
 diameter_m = 0.001
 )";
-  const CaseRun r = run_case(tiny(
-      "end_time_s = 0.02\nfluid_time_step_s = 1e-3\ndem_time_step_s = 2.5e-5\n",
-      "size_m = [0.012, 0.012, 0.024]\ncells = [2, 2, 4]\n", "velocity_m_per_s = 0.03\nramp_time_s = 0.01\n",
-      "source = \"pack\"\ncount = 40\ndiameter_m = 0.002\nsettle_time_s = 0.03\n", feed));
+  const CaseRun r = run_case(column_with_feeds("velocity_m_per_s = 0.03\nramp_time_s = 0.01\n", feed));
   ASSERT_EQ(r.cli.code, 0) << r.cli.err;
   auto s = erosim::core::Json::parse(slurp(r.out / "summary.json"));
   auto f = s["feed"]["feeds"].as_array();

@@ -45,19 +45,23 @@ void print(const char* name, Json s) {
                 r["grains_entering"].as_double(), r["mass_entering_kg"].as_double());
 }
 
+/// `erosim run` of the reduced channel with `sets` into dir/name, one thread; its summary, or none
+/// (with the failure recorded) when the run failed.
+std::optional<Json> run_reduced(const fs::path& dir, const std::string& name, const std::string& sets) {
+  const std::string base = q(std::string(EROSIM_SOURCE_DIR) + "/cases/infilling/reduced_trends.toml");
+  const fs::path out = dir / name;
+  const auto r = run_erosim("run " + base + " -o " + q(out) + " --threads 1 --no-plots " + sets);
+  EXPECT_EQ(r.code, 0) << name << ": " << r.err;
+  if (r.code != 0) return std::nullopt;
+  return Json::parse(slurp(out / "summary.json"));
+}
+
 }  // namespace
 
 // One test (ctest runs each test in its own process): the three runs, then every check.
 TEST(ValidationInfilling, D50TrendShallowHoleAndLedgers) {
   const fs::path dir = erosim::test::test_scratch_dir("erosim_validation_infilling");
-  const std::string base = q(std::string(EROSIM_SOURCE_DIR) + "/cases/infilling/reduced_trends.toml");
-  auto run = [&](const std::string& name, const std::string& sets) -> std::optional<Json> {
-    const fs::path out = dir / name;
-    const auto r = run_erosim("run " + base + " -o " + q(out) + " --threads 1 --no-plots " + sets);
-    EXPECT_EQ(r.code, 0) << name << ": " << r.err;
-    if (r.code != 0) return std::nullopt;
-    return Json::parse(slurp(out / "summary.json"));
-  };
+  auto run = [&](const std::string& name, const std::string& sets) { return run_reduced(dir, name, sets); };
   const auto sand_2mm = run("sand_2mm", "");
   ASSERT_TRUE(sand_2mm);
   const auto sand_5mm = run("sand_5mm", "--set sample.diameter_m=0.005");
@@ -121,14 +125,7 @@ TEST(ValidationInfilling, D50TrendShallowHoleAndLedgers) {
 // the percentage, and our ratio and its Poisson counting uncertainty are printed for the record.
 TEST(ValidationInfilling, FrictionRollingResistanceCohesionAndPorosityTrends) {
   const fs::path dir = erosim::test::test_scratch_dir("erosim_validation_infilling_trends");
-  const std::string base = q(std::string(EROSIM_SOURCE_DIR) + "/cases/infilling/reduced_trends.toml");
-  auto run = [&](const std::string& name, const std::string& sets) -> std::optional<Json> {
-    const fs::path out = dir / name;
-    const auto r = run_erosim("run " + base + " -o " + q(out) + " --threads 1 --no-plots " + sets);
-    EXPECT_EQ(r.code, 0) << name << ": " << r.err;
-    if (r.code != 0) return std::nullopt;
-    return Json::parse(slurp(out / "summary.json"));
-  };
+  auto run = [&](const std::string& name, const std::string& sets) { return run_reduced(dir, name, sets); };
   const auto ref = run("base", "");
   const auto rolling = run("rolling_0.3", "--set 'material[1].rolling_friction=0.3'");
   const auto friction =
