@@ -6,7 +6,7 @@
 #   validation-long   tests/*/validation_long_*.cpp (runs of many minutes each: the CFD-DEM
 #                     applications - numerical EFA, abrasion, infilling, spouted bed - and the
 #                     far-field impinging jets, the balanced JET mesh series, the Re = 1000
-#                     cavity), about 3 h on one core
+#                     cavity), about 3.5 h on one core (2 h on both, in the two parts below)
 #                                                          -> docs/validation-status-long.md
 # Usage:
 #   scripts/validate.sh                 # the `validation` label

@@ -138,7 +138,7 @@ def main():
     L.append(f"- commit: `{head}`{' (with uncommitted changes to tracked files)' if dirty else ''} on `{branch}`: {subject[:120]}")
     L.append(f"- run: started {a.started or '?'}, status written {now}; total test time {total / 60:.1f} min")
     for commit, n, path in earlier:
-        L.append(f"- also listed: {n} tests this run did not repeat, from an earlier run at `{commit}` "
+        L.append(f"- also listed: {n} test{'s' if n != 1 else ''} this run did not repeat, from an earlier run at `{commit}` "
                  f"({git('log', '-1', '--format=%s', commit)[:100]}); the table's last column names each test's commit")
     L.append(f"- machine: {os.cpu_count()} logical CPUs (`nproc` {os.cpu_count()}), {cpu_model()}; "
              f"load average at the end {load} (shared machine: wall times vary with the load)")
