@@ -2,7 +2,7 @@
 # The validation runs against published data (results recorded in docs/validation.md), and the
 # status of every validation test at this commit: pass / known miss / fail / disabled and its wall
 # time, with the commit, the date and the machine. Two ctest labels:
-#   validation        tests/*/validation_*.cpp, about 45 min on 2 cores -> docs/validation-status.md
+#   validation        tests/*/validation_*.cpp, about 25 min on one core, 12.5 min with -j2 -> docs/validation-status.md
 #   validation-long   tests/*/validation_long_*.cpp (runs of many minutes each: the CFD-DEM
 #                     applications - numerical EFA, abrasion, infilling, spouted bed - and the
 #                     far-field impinging jets, the balanced JET mesh series, the Re = 1000
