@@ -75,19 +75,13 @@ double GrainFeed::backlog_mass() const {
 
 double GrainFeed::mass_due(double t0, double t1) const {
   const double dt = t1 - t0;
-  switch (spec_.kind) {
-    case FeedRate::mass_rate:
-      return spec_.rate * dt;
-    case FeedRate::number_rate:
-      return spec_.rate * dt;  // grains
-    case FeedRate::concentration:
-      if (!spec_.volume_flow_at) return spec_.rate * spec_.volume_flow * dt;
-      // c * integral of Q dt by the trapezoid over one coupled step: exact for a constant or linear
-      // inflow, and within the step's change of Q where a ramp ends inside it
-      return spec_.rate * 0.5 * (std::abs(spec_.volume_flow_at(t0)) + std::abs(spec_.volume_flow_at(t1))) *
-             dt;
-  }
-  return 0;
+  if (spec_.kind != FeedRate::concentration) return spec_.rate * dt;  // kg, or grains
+  // c times the flow that passed: Q dt, or with a varying inflow the trapezoid of Q(t) over the
+  // coupled step (exact for a constant or linear inflow; within the step's change of Q where a ramp
+  // ends inside it)
+  const double flow =
+      spec_.volume_flow_at ? 0.5 * (spec_.volume_flow_at(t0) + spec_.volume_flow_at(t1)) : spec_.volume_flow;
+  return spec_.rate * flow * dt;
 }
 
 std::size_t GrainFeed::feed(dem::Simulation& sim, double t,

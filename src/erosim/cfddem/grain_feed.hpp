@@ -31,7 +31,7 @@ struct GrainFeedSpec {
   FeedRate kind = FeedRate::concentration;
   double rate = 0;         ///< kg/s, kg/m^3 (g/L) or 1/s, as `kind` says
   double volume_flow = 0;  ///< m^3/s of fluid through the feed (FeedRate::concentration)
-  /// m^3/s through the feed at time t (s), when the inflow varies: a start-up ramp or a velocity
+  /// m^3/s (>= 0) through the feed at time t (s), when the inflow varies: a start-up ramp or a velocity
   /// history. A concentration feed then owes c times the integral of Q(t), so that a ramped inlet
   /// carries c from its first step instead of c Q_full / Q(t). Empty: `volume_flow` throughout.
   std::function<double(double)> volume_flow_at;
