@@ -76,6 +76,10 @@ TEST(NumericalEfaCase, WritesTheErosionFunctionAndEveryRunsHistory) {
        {"numerical_efa.csv", "erosion_function.csv", "erosion_history_v01.csv", "erosion_history_v02.csv",
         "sample_checkpoint.bin", "vtk/particles_v01.vtp", "vtk/fluid_v02.vtu"})
     EXPECT_TRUE(fs::exists(r.out / f)) << f;
+  // the grains carry the fluid's force on them into ParaView
+  const std::string grains = slurp(r.out / "vtk/particles_v01.vtp");
+  EXPECT_NE(grains.find("Name=\"drag_n\""), std::string::npos);
+  EXPECT_NE(grains.find("Name=\"fluid_force_n\""), std::string::npos);
   // every velocity is reported, resolved or below the resolution (never a bare zero)
   const std::string table = slurp(r.out / "numerical_efa.csv");
   EXPECT_NE(table.find("status"), std::string::npos);
@@ -100,6 +104,27 @@ TEST(NumericalEfaCase, ASecondRunStartsFromTheFirstRunsSample) {
   auto b = erosim::core::Json::parse(slurp(again.out / "summary.json"));
   EXPECT_EQ(a["sample_grains"].as_double(), b["sample_grains"].as_double());
   EXPECT_EQ(a["sample_porosity"].as_double(), b["sample_porosity"].as_double());
+}
+
+TEST(NumericalEfaCase, ASpinUpDevelopsTheFlowOverTheStillSampleBeforeTheClockStarts) {
+  // without a spin-up the run starts from plug flow: at t = 0 the fluid has only the drag of the
+  // uniform start on the grains; with one it has developed over the held sample and loads it more
+  const auto first_bed_stress = [](const fs::path& out) {
+    const auto t = erosim::core::CsvTable::read(out / "erosion_history_v02.csv");
+    return t.column("bed_shear_stress_pa").at(0);
+  };
+  const auto plug = run_case(tiny());
+  ASSERT_EQ(plug.cli.code, 0) << plug.cli.err;
+  const double plug_stress = first_bed_stress(plug.out);  // (the next run empties the folder)
+  const auto spun = run_case(tiny("spinup_s = 0.01\n"));
+  ASSERT_EQ(spun.cli.code, 0) << spun.cli.err;
+  EXPECT_GT(first_bed_stress(spun.out), plug_stress) << plug_stress;
+  auto s = erosim::core::Json::parse(slurp(spun.out / "summary.json"));
+  EXPECT_EQ(s["spinup_s"].as_double(), 0.01);
+  // the sample was held: nothing has eroded when the clock starts
+  const auto t = erosim::core::CsvTable::read(spun.out / "erosion_history_v02.csv");
+  EXPECT_EQ(t.column("eroded_grains").at(0), 0.0);
+  EXPECT_NE(slurp(spun.out / "log.txt").find("spun up for 0.01 s"), std::string::npos);
 }
 
 TEST(NumericalEfaCase, BadInputNamesTheKey) {

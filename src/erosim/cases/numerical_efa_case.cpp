@@ -98,6 +98,10 @@ class NumericalEfaCase final : public CaseType {
     run_time_ = times.run_time, startup_ = times.startup, dem_dt_ = times.dem_step;
     output_interval_ = times.output_interval;
     checkpoint_in_ = times.sample_checkpoint;
+    // the flow developed over the sample held still before the run's clock starts (the EFA sets
+    // its flow before the piston pushes the sample up): without it the run starts from plug flow,
+    // whose impulsive start loads the bed far above the developed flow's stress
+    spinup_ = c.get_non_negative_or("spinup_s", 0.0);
 
     // the rig: the EFA channel (or another coupled rig with a sample bed)
     const core::Section geo = root.section_or_empty("geometry");
@@ -296,6 +300,29 @@ class NumericalEfaCase final : public CaseType {
     tau_grain = n ? sum / static_cast<double>(n) : 0.0;
   }
 
+  /// The fluid run for spinup_s over the sample held still (each grain moves with its zero
+  /// velocity; the fluid forces act on it and go back into the fluid), then the grains let go.
+  void spin_up(cfddem::CoupledSolver& solver, dem::Simulation& sim, double velocity) const {
+    const auto n = static_cast<std::int64_t>(std::llround(spinup_ / settings_.fluid_time_step));
+    if (n <= 0) return;
+    auto& p = sim.particles();
+    std::vector<std::int64_t> held;  // the grains this holds (by id: the engine may sort them)
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.flags[i] & dem::fixed_motion) continue;
+      held.push_back(p.id[i]);
+      p.flags[i] |= dem::fixed_motion;
+      p.v[i] = {}, p.w[i] = {};
+    }
+    const core::Stopwatch clock;
+    for (std::int64_t s = 0; s < n; ++s) solver.step();
+    std::sort(held.begin(), held.end());
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (std::binary_search(held.begin(), held.end(), p.id[i])) p.flags[i] &= ~dem::fixed_motion;
+    core::log_info(
+        "numerical_efa: v = {:.3g} m/s: the flow spun up for {:.3g} s over the still sample in {:.1f} s",
+        velocity, spinup_, clock.seconds());
+  }
+
   VelocityResult run_velocity(RunContext& ctx, const std::string& sample, std::size_t k) {
     const core::Stopwatch clock;
     VelocityResult r;
@@ -352,9 +379,10 @@ class NumericalEfaCase final : public CaseType {
                       1e3 * ledger.eroded_volume() / bulk, tb, tg,
                       static_cast<double>(sim->particles().size())});
     };
+    const double dtf = settings_.fluid_time_step;
+    spin_up(solver, *sim, r.velocity);
     sample_now(0.0);
     core::Progress progress(fmt::format("numerical EFA v = {:.3g} m/s", r.velocity), run_time_);
-    const double dtf = settings_.fluid_time_step;
     const auto n_steps = static_cast<std::int64_t>(std::llround(run_time_ / dtf));
     double next_output = output_interval_;
     for (std::int64_t s = 1; s <= n_steps; ++s) {
@@ -479,6 +507,7 @@ class NumericalEfaCase final : public CaseType {
     out["critical_velocity"] = threshold_json(v, z, res);
     out["critical_shear_stress"] = threshold_json(tau, z, res);
     out["rate_method"] = rate_method_;
+    out["spinup_s"] = spinup_;
     {
       std::vector<double> tz, zz;
       for (std::size_t i = 0; i < z.size(); ++i)
@@ -630,7 +659,7 @@ class NumericalEfaCase final : public CaseType {
   GrainSpec grains_;
   cfddem::ErosionRule rule_;
   std::vector<double> velocities_;
-  double run_time_ = 0, startup_ = 0, dem_dt_ = 0, output_interval_ = 0;
+  double run_time_ = 0, startup_ = 0, dem_dt_ = 0, output_interval_ = 0, spinup_ = 0;
   double porosity_ = 0, max_depth_d50_ = 1.0;
   std::string rate_method_ = "run_mean";
   std::size_t sample_grains_ = 0;
@@ -652,6 +681,8 @@ void register_numerical_efa_case(CaseRegistry& r) {
       {"numerical_efa.fluid_time_step_s", "s", "", "> 0", "fluid step (§4.2.2: 1e-3 s)"},
       {"numerical_efa.dem_time_step_s", "s", "", "divides the fluid step", "DEM step"},
       {"numerical_efa.output_interval_s", "s", "min(0.05, run_time / 20)", "> 0", "eroded-mass sampling"},
+      {"numerical_efa.spinup_s", "s", "0 (plug flow at t = 0)", ">= 0",
+       "the flow developed over the still sample before each run"},
       {"numerical_efa.sample_checkpoint", "-", "none", "file", "reuse the sample of an earlier run"},
       {"numerical_efa.jobs", "-", "0 (the run's threads)", "0..1024",
        "velocities at once, as child processes"},

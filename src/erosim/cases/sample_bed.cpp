@@ -192,6 +192,12 @@ void write_coupled_vtk(RunContext& ctx, const mesh::Mesh& mesh, const dem::Simul
   fields.push_back(core::VtkField::integer("id", p.id));
   fields.push_back(core::VtkField::scalar("radius", p.radius));
   fields.push_back(core::VtkField::vector("velocity", core::VtkVec3::interleaved(flat(p.v))));
+  // the fluid's force on each grain over the last fluid step: the drag, and the drag with the
+  // pressure-gradient, buoyancy and lift forces
+  std::vector<Vec3> drag, total;
+  solver.particle_fluid_forces(drag, total);
+  fields.push_back(core::VtkField::vector("drag_n", core::VtkVec3::interleaved(flat(drag))));
+  fields.push_back(core::VtkField::vector("fluid_force_n", core::VtkVec3::interleaved(flat(total))));
   core::VtkOptions opt;
   opt.encoding = p.size() > 2000 ? core::VtkEncoding::appended_raw : core::VtkEncoding::ascii;
   core::write_vtp_points(pf, core::VtkVec3::interleaved(flat(p.x)), fields, opt);
