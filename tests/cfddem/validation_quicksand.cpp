@@ -66,7 +66,9 @@ struct QuicksandBed {
   double side = 0.02, height = 0.08;  ///< column (m)
   int n_side = 4, n_height = 16;      ///< cells
   double dem_dt = 1e-5, fluid_dt = 5e-4, settle_time = 0.4;
-  bool table_5_3_contacts = false;  ///< restitution 0.2 and rolling resistance 0.1 instead of 0.5 / 0
+  bool table_5_3_contacts = false;     ///< restitution 0.2 and rolling resistance 0.1 instead of 0.5 / 0
+  double cylinder_diameter = 0;        ///< > 0: a vertical cylinder of this diameter instead of the square
+  int core_cells = 2, ring_cells = 1;  ///< the cylinder's O-grid (cfddem/column.hpp)
   static QuicksandBed dissertation() {
     QuicksandBed b;
     b.d_mean = 6e-3, b.d_sd = 0.4e-3, b.d_min = 4.8e-3, b.d_max = 7.2e-3;
@@ -79,6 +81,13 @@ struct QuicksandBed {
     // rounded down to divide the fluid step of Table 5-3
     b.dem_dt = 4e-5, b.fluid_dt = 1e-3, b.settle_time = 1.0;
     b.table_5_3_contacts = true;
+    return b;
+  }
+  /// Table 5-3's bed in its own Ø50 mm cylinder: the O-grid of cases/cfddem/quicksand_table_5_3.toml
+  /// (2 core and 1 ring cells, about 12 mm, above the 7.2 mm grains), 24 layers of 10 mm.
+  static QuicksandBed dissertation_cylinder() {
+    QuicksandBed b = dissertation();
+    b.cylinder_diameter = 0.05;
     return b;
   }
 };
@@ -141,6 +150,14 @@ QuicksandResult quicksand(const QuicksandOptions& o) {
   geo.lz = bed.height;
   geo.nx = geo.ny = bed.n_side;
   geo.nz = bed.n_height;
+  if (bed.cylinder_diameter > 0) {
+    geo.shape = ColumnGeometry::Shape::cylinder;
+    geo.diameter = bed.cylinder_diameter;
+    geo.core_cells = bed.core_cells, geo.ring_cells = bed.ring_cells;
+  }
+  // the grains rain from a cloud over the whole section, up to twice the column's height
+  const auto cloud = geo.cylinder() ? dem::Region::cylinder({0, 0, 0}, 0.5 * geo.diameter, 0, 2 * geo.lz)
+                                    : dem::Region::box({0, 0, 0}, {geo.lx, geo.ly, 2 * geo.lz});
   const double dt = bed.fluid_dt;
   CoupledColumn col = make_coupled_column(
       geo, 0.0, rho_p, water(dt), bed.dem_dt,
@@ -161,8 +178,7 @@ QuicksandResult quicksand(const QuicksandOptions& o) {
           sim.set_materials(bed_materials(bed, false));
           sim.contact_model().rolling = dem::RollingKind::force_proportional;  // eq. 2-64
         }
-        dem::insert_without_overlap(sim, dem::Region::box({0, 0, 0}, {geo.lx, geo.ly, 2 * geo.lz}), radii, 0,
-                                    rho_p, 7);
+        dem::insert_without_overlap(sim, cloud, radii, 0, rho_p, 7);
         sim.setup();
         dem::SettleCriteria sc;
         sc.max_time = bed.settle_time;
@@ -179,7 +195,7 @@ QuicksandResult quicksand(const QuicksandOptions& o) {
       },
       1e7);
   const auto& p = col.sim->particles();
-  const double area = geo.lx * geo.ly, vs = solid_volume_of(p);
+  const double area = geo.area(), vs = solid_volume_of(p);
   QuicksandResult res;
   res.h = bed_height(p);
   res.n = 1 - vs / (area * res.h);
@@ -353,7 +369,8 @@ double env_or(const char* name, double fallback) {
 }  // namespace
 
 // Investigation runs (not in the suite): QS_RAMP (s, 0 = staircase), QS_HOLD (s), QS_STEP, QS_FIRST,
-// QS_FRICTIONLESS (0/1), QS_SAMPLE (s), QS_TABLE_5_3 (0/1: the dissertation's grains, QuicksandBed).
+// QS_FRICTIONLESS (0/1), QS_SAMPLE (s), QS_TABLE_5_3 (0/1: the dissertation's grains, QuicksandBed),
+// QS_CYLINDER (0/1: those grains in the dissertation's Ø50 mm cylinder).
 TEST(ValidationCoupled, DISABLED_QuicksandExplore) {
   QuicksandOptions o;
   o.ramp = env_or("QS_RAMP", 0);
@@ -363,6 +380,7 @@ TEST(ValidationCoupled, DISABLED_QuicksandExplore) {
   o.sample = env_or("QS_SAMPLE", 0.01);
   o.frictionless_walls = env_or("QS_FRICTIONLESS", 0) != 0;
   if (env_or("QS_TABLE_5_3", 0) != 0) o.bed = QuicksandBed::dissertation();
+  if (env_or("QS_CYLINDER", 0) != 0) o.bed = QuicksandBed::dissertation_cylinder();
   const auto r = quicksand(o);
   EXPECT_GT(r.collapse_r, 0);
 }
@@ -424,4 +442,41 @@ TEST(ValidationCoupled, QuicksandDissertationRampIsLate) {
   EXPECT_KNOWN_MISS((erosim::testing::KnownMiss{"quicksand 2 s ramp: top-layer collapse vs i_c", 0.10, 0.187,
                                                 0.187, 0.0005, src}),
                     res.collapse_r - 1);
+}
+
+// Table 5-3's bed (1079 grains of 4.8-7.2 mm) in the dissertation's own Ø50 mm cylinder (issue 14:
+// "quicksand in a real cylinder with grain-wall friction"), the quasi-static staircase with 0.5 s
+// holds. Without grain-wall friction Terzaghi's balance holds: the top layer opens within 10 % of
+// i_c. With the friction of 0.5 a 118 mm bed in a 50 mm tube (H/D = 2.4) hangs on the wall
+// (Janssen): the tube carries part of the bed, and the pressure must also overcome that support
+// before the bed lifts. So the excess of the onset over i_c must be the wall support measured at
+// the last step before the bed lifted, to within one step of the staircase. Recorded in
+// docs/validation.md §9 "Coupled solver: quicksand" (about 2.5 min per wall case on one thread).
+TEST(ValidationCoupled, QuicksandInTheDissertationsCylinder) {
+  for (bool frictionless : {true, false}) {
+    QuicksandOptions o;
+    o.bed = QuicksandBed::dissertation_cylinder();
+    o.frictionless_walls = frictionless;
+    o.hold = 0.5;
+    o.r_first = 0.9;
+    const auto res = quicksand(o);
+    const char* walls = frictionless ? "frictionless walls" : "grain-wall friction 0.5";
+    ASSERT_GT(res.onset_r, 0.0) << walls;
+    ASSERT_GT(res.collapse_r, 0.0) << walls;
+    EXPECT_GT(res.onset_r, 0.95) << walls
+                                 << ": the top layer cannot open while the effective stress is positive";
+    if (frictionless) {
+      EXPECT_NEAR(res.onset_r, 1.0, 0.10) << walls;
+      EXPECT_NEAR(res.collapse_r, 1.0, 0.10) << walls;
+      continue;
+    }
+    // the wall's downward pull on the bed (per W') at the last hold before the top layer opened
+    double wall_support = 0;
+    for (const auto& s : res.samples)
+      if (s.r < res.onset_r) wall_support = -s.sides;
+    std::printf("cylinder, wall friction 0.5: onset r = %.3f, wall support %.3f W' before it\n", res.onset_r,
+                wall_support);
+    EXPECT_GT(wall_support, 0.0);
+    EXPECT_NEAR(res.onset_r - 1.0, wall_support, o.r_step) << "the excess over i_c is the wall's support";
+  }
 }
