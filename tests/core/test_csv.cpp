@@ -158,6 +158,23 @@ TEST(Csv, ReadFromFileAndWriteAtomically) {
   fs::remove_all(d);
 }
 
+TEST(Csv, TextCellsWithACommaAreQuoted) {
+  // a criterion's quantity such as "(D15,coarse / D85,fine)_max" is one cell to a spreadsheet
+  const fs::path d = temp_dir("quote");
+  {
+    CsvWriter w(d / "c.csv", {"criterion", "quantity", "value"});
+    w.row_text({"kezdi", "(D15,coarse / D85,fine)_max", "3.58"});
+    w.row_text({"note", "a \"quoted\" word", "1"});
+    w.row_text({"istomina", "C_u = D60/D10", "2.44"});
+    w.close();
+  }
+  const std::string text = read_text_file(d / "c.csv");
+  EXPECT_NE(text.find("kezdi,\"(D15,coarse / D85,fine)_max\",3.58\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("note,\"a \"\"quoted\"\" word\",1\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("istomina,C_u = D60/D10,2.44\n"), std::string::npos) << text;  // nothing to quote
+  fs::remove_all(d);
+}
+
 TEST(Csv, FormatNumberRoundTrips) {
   for (double v : {0.1, 1.0 / 3.0, 1e-300, 6.02214076e23, -2.5, 0.0, 123456789.0}) {
     const std::string s = format_number(v);

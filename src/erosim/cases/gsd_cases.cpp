@@ -252,7 +252,7 @@ class StabilityCase final : public CaseType {
               {"criterion", "quantity", "value", "threshold", "threshold_upper", "verdict"},
               [&](core::CsvWriter& w) {
                 for (const auto& c : results)
-                  w.row_text({c.name, quoted(c.quantity), core::format_number(c.value),
+                  w.row_text({c.name, c.quantity, core::format_number(c.value),
                               core::format_number(c.threshold),
                               c.threshold_upper ? core::format_number(*c.threshold_upper) : "",
                               geotech::to_string(c.verdict)});

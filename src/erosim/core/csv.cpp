@@ -231,9 +231,21 @@ void CsvWriter::row(const std::vector<double>& values) {
   buffer_ += '\n';
 }
 
+namespace {
+/// A text cell as RFC 4180 writes it: in double quotes (with its own quotes doubled) when it holds
+/// a comma, a quote or a line break, so that a spreadsheet reads it as one cell; as it is otherwise.
+std::string csv_cell(const std::string& cell) {
+  if (cell.find_first_of(",\"\n\r") == std::string::npos) return cell;
+  std::string q = "\"";
+  for (char c : cell) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+}  // namespace
+
 void CsvWriter::row_text(const std::vector<std::string>& cells) {
   if (cells.size() != width_) throw std::logic_error("CSV row width mismatch for " + file_.string());
-  buffer_ += join(cells, ",") + "\n";
+  for (std::size_t i = 0; i < cells.size(); ++i) buffer_ += (i ? "," : "") + csv_cell(cells[i]);
+  buffer_ += "\n";
 }
 
 CsvAppender::CsvAppender(std::filesystem::path file, std::vector<std::string> header, double resume_time)

@@ -63,7 +63,8 @@ class CsvWriter {
   CsvWriter& operator=(const CsvWriter&) = delete;
 
   void row(const std::vector<double>& values);
-  /// A row with text cells (already formatted).
+  /// A row with text cells (already formatted). A cell holding a comma, a quote or a line break is
+  /// written quoted (RFC 4180).
   void row_text(const std::vector<std::string>& cells);
   void close();
 
