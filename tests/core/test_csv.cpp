@@ -172,6 +172,11 @@ TEST(Csv, TextCellsWithACommaAreQuoted) {
   EXPECT_NE(text.find("kezdi,\"(D15,coarse / D85,fine)_max\",3.58\n"), std::string::npos) << text;
   EXPECT_NE(text.find("note,\"a \"\"quoted\"\" word\",1\n"), std::string::npos) << text;
   EXPECT_NE(text.find("istomina,C_u = D60/D10,2.44\n"), std::string::npos) << text;  // nothing to quote
+  // and read back as three cells a row
+  const CsvTable t = CsvTable::read(d / "c.csv", {"criterion", "quantity"});
+  EXPECT_EQ(t.text_column("quantity")[0], "(D15,coarse / D85,fine)_max");
+  EXPECT_EQ(t.text_column("quantity")[1], "a \"quoted\" word");
+  EXPECT_EQ(t.column("value")[0], 3.58);
   fs::remove_all(d);
 }
 

@@ -14,18 +14,37 @@ namespace erosim::core {
 namespace {
 std::string trim(std::string_view s) {
   std::size_t a = 0, b = s.size();
-  while (a < b && (s[a] == ' ' || s[a] == '\t' || s[a] == '\r' || s[a] == '"')) ++a;
-  while (b > a && (s[b - 1] == ' ' || s[b - 1] == '\t' || s[b - 1] == '\r' || s[b - 1] == '"')) --b;
+  while (a < b && (s[a] == ' ' || s[a] == '\t' || s[a] == '\r')) ++a;
+  while (b > a && (s[b - 1] == ' ' || s[b - 1] == '\t' || s[b - 1] == '\r')) --b;
   return std::string(s.substr(a, b - a));
 }
 
+/// The cells of one line. A cell in double quotes (RFC 4180, as spreadsheets and CsvWriter write a
+/// cell holding a comma) is one cell, with "" read as a quote.
 std::vector<std::string> split(std::string_view line) {
   std::vector<std::string> cells;
-  std::size_t start = 0;
+  std::string cell;
+  bool quoted = false;
   for (std::size_t i = 0; i <= line.size(); ++i) {
-    if (i == line.size() || line[i] == ',') {
-      cells.push_back(trim(line.substr(start, i - start)));
-      start = i + 1;
+    const char c = i < line.size() ? line[i] : ',';
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cell += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else if (i == line.size()) {
+        cells.push_back(trim(cell));  // an unclosed quote ends with the line
+      } else {
+        cell += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      cells.push_back(trim(cell));
+      cell.clear();
+    } else {
+      cell += c;
     }
   }
   return cells;
@@ -244,7 +263,10 @@ std::string csv_cell(const std::string& cell) {
 
 void CsvWriter::row_text(const std::vector<std::string>& cells) {
   if (cells.size() != width_) throw std::logic_error("CSV row width mismatch for " + file_.string());
-  for (std::size_t i = 0; i < cells.size(); ++i) buffer_ += (i ? "," : "") + csv_cell(cells[i]);
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (i) buffer_ += ',';
+    buffer_ += csv_cell(cells[i]);
+  }
   buffer_ += "\n";
 }
 
