@@ -126,6 +126,18 @@ TEST(PermeameterCase, WritesTheOutputContractAndConservesGrains) {
   double m = 0;
   for (const auto& row : ledger) m += row[3];
   EXPECT_NEAR(m, rows.back()[mass], 1e-12);
+  // the ledger's times count from the start of the flow, as the history's (not from the start of
+  // the packing): each history row's grains_passed is the ledger's rows up to its time
+  ASSERT_FALSE(ledger.empty()) << "no grain passed: the ledger's times go untested";
+  for (const auto& row : ledger) {
+    EXPECT_GT(row[1], 0.0);
+    EXPECT_LE(row[1], rows.back()[0] + 1e-9);
+  }
+  for (const auto& row : rows) {
+    std::size_t up_to = 0;
+    for (const auto& g : ledger) up_to += g[1] <= row[0] + 1e-9;
+    EXPECT_EQ(static_cast<double>(up_to), row[passed]) << "t = " << row[0];
+  }
   // two layers: Terzaghi's retention ratio D_c / D_f = 12 / 4 beside the simulated verdict
   ASSERT_EQ(s["criteria"].size(), 1u);
   EXPECT_EQ(s.find("criteria[0].criterion")->as_string(), "terzaghi_retention");

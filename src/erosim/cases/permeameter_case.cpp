@@ -354,6 +354,9 @@ class PermeameterCase final : public CaseType {
       write_frame(sim, solver, flow, vtk_dir, frame++, t, *particle_pvd, *fluid_pvd);
     };
 
+    // the ledger's times are the DEM clock's, which has run through the packing: the outputs count
+    // from the start of the flow, as the history does
+    const double t_flow_start = sim.time();
     measure(0.0);
     core::Progress progress("permeameter", end_time_);
     const double dtf = settings_.fluid_time_step;
@@ -452,7 +455,7 @@ class PermeameterCase final : public CaseType {
     if (ctx.out) {
       history->close();
       ctx.out->record(ctx.out->path("permeameter_history.csv"));
-      write_ledger(*ctx.out, sink);
+      write_ledger(*ctx.out, sink, t_flow_start);
       write_criteria(*ctx.out, criteria, stable);
       if (particle_pvd) {
         ctx.out->record(particle_pvd->file());
@@ -598,9 +601,11 @@ class PermeameterCase final : public CaseType {
     fluid.add(t, ff);
   }
 
-  static void write_ledger(core::OutputDir& out, const dem::Sink& sink) {
+  // time_s since the flow started (t_flow_start on the DEM clock), as in permeameter_history.csv
+  static void write_ledger(core::OutputDir& out, const dem::Sink& sink, double t_flow_start) {
     core::CsvWriter w(out.path("passed_grains.csv"), {"id", "time_s", "diameter_m", "mass_kg"});
-    for (const auto& r : sink.ledger()) w.row({static_cast<double>(r.id), r.time, r.diameter, r.mass});
+    for (const auto& r : sink.ledger())
+      w.row({static_cast<double>(r.id), r.time - t_flow_start, r.diameter, r.mass});
     w.close();
     out.record(out.path("passed_grains.csv"));
   }
