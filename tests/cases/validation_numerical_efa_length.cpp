@@ -5,6 +5,7 @@
 // k-epsilon flow takes about 25 mm to load the bed and the eroded grains' stream about 80 mm to
 // saturate, and a 40 mm sample lies within both. The recorded miss stays a test: it fails when the
 // dependence goes away (or gets worse than the record). About 1 minute on one core.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,7 +26,7 @@ namespace {
 
 /// The grains eroded from a fresh `length_mm` sample in 0.3 s at 2 m/s.
 double eroded_grains(const fs::path& root, int length_mm) {
-  const fs::path out = root / ("L" + std::to_string(length_mm));
+  const fs::path out = root / fmt::format("L{}", length_mm);
   const std::string cases = std::string(EROSIM_SOURCE_DIR) + "/cases/numerical_efa/";
   const auto r =
       run_erosim("run " + q(cases + "sand_5mm_independence.toml") + " -o " + q(out) +
