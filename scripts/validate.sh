@@ -2,11 +2,11 @@
 # The validation runs against published data (results recorded in docs/validation.md), and the
 # status of every validation test at this commit: pass / known miss / fail / disabled and its wall
 # time, with the commit, the date and the machine. Two ctest labels:
-#   validation        tests/*/validation_*.cpp, about 25 min on one core, 12.5 min with -j2 -> docs/validation-status.md
+#   validation        tests/*/validation_*.cpp, about 35 min on one core, 18 min with -j2 -> docs/validation-status.md
 #   validation-long   tests/*/validation_long_*.cpp (runs of many minutes each: the CFD-DEM
-#                     applications - numerical EFA, abrasion, infilling, spouted bed - and the
+#                     applications - numerical EFA, abrasion, infilling, spouted bed, permeameter - and the
 #                     far-field impinging jets, the balanced JET mesh series, the Re = 1000
-#                     cavity), about 3.5 h on one core (2 h on both, in the two parts below)
+#                     cavity), about 5 h on one core (3 h on both, in the two parts below)
 #                                                          -> docs/validation-status-long.md
 # Usage:
 #   scripts/validate.sh                 # the `validation` label
@@ -18,8 +18,8 @@
 #   # the long label on both cores, in two parts, then one status file (build first, so that the
 #   # two parts find the build up to date and do not build at once):
 #   scripts/build.sh
-#   EROSIM_RUN_TAG=dem EROSIM_STATUS_FILE=/tmp/dem.md scripts/validate.sh --long -R 'Abrasion|Infilling|NumericalEfa|SpoutedBed' &
-#   EROSIM_RUN_TAG=flow EROSIM_STATUS_FILE=/tmp/flow.md scripts/validate.sh --long -E 'Abrasion|Infilling|NumericalEfa|SpoutedBed'; wait
+#   EROSIM_RUN_TAG=dem EROSIM_STATUS_FILE=/tmp/dem.md scripts/validate.sh --long -R 'Abrasion|Infilling|NumericalEfa|SpoutedBed|Permeameter' &
+#   EROSIM_RUN_TAG=flow EROSIM_STATUS_FILE=/tmp/flow.md scripts/validate.sh --long -E 'Abrasion|Infilling|NumericalEfa|SpoutedBed|Permeameter'; wait
 #   python3 scripts/validation_status.py --label validation-long --junit build/validation-long-flow-junit.xml \
 #     --merge build/validation-long-dem-junit.xml@HEAD --output docs/validation-status-long.md
 # Exit status: ctest's (non-zero if a test failed).

@@ -149,8 +149,8 @@ def main():
              "their reference within the range recorded in validation.md (listed below, tests/validation_util.hpp); "
              "*fail* = an assertion failed, including a known miss that now meets its reference (make it a plain "
              "assertion) or got worse than its record. Labels: `validation` (files tests/*/validation_*.cpp, "
-             "about 25 min on one core, 12.5 min with -j2; status in validation-status.md) and `validation-long` (files "
-             "tests/*/validation_long_*.cpp: the CFD-DEM applications, the far-field impinging jets, the balanced JET mesh series and the Re = 1000 cavity, minutes to an hour each, about 3.5 h in "
+             "about 35 min on one core, 18 min with -j2; status in validation-status.md) and `validation-long` (files "
+             "tests/*/validation_long_*.cpp: the CFD-DEM applications, the far-field impinging jets, the balanced JET mesh series and the Re = 1000 cavity, minutes to an hour each, about 5 h in "
              "all; status in validation-status-long.md). This file lists the label "
              f"`{a.label}`.")
     L.append("")
