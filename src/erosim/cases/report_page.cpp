@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "erosim/core/csv.hpp"
 #include "erosim/core/html.hpp"
 
 namespace erosim::cases::report_detail {
@@ -348,25 +349,6 @@ std::string plots_html(const fs::path& dir, const std::vector<std::string>& file
   return s;
 }
 
-std::vector<std::string> split_csv_line(const std::string& line) {
-  // erosim's CSV files quote nothing (their cells hold no commas); a quoted cell is read whole
-  std::vector<std::string> cells;
-  std::string c;
-  bool quoted = false;
-  for (char ch : line) {
-    if (ch == '"') {
-      quoted = !quoted;
-    } else if (ch == ',' && !quoted) {
-      cells.push_back(c);
-      c.clear();
-    } else if (ch != '\r') {
-      c += ch;
-    }
-  }
-  cells.push_back(c);
-  return cells;
-}
-
 namespace {
 
 std::string number_cell(const std::string& text) {
@@ -398,9 +380,9 @@ std::string csv_html(const fs::path& dir, const std::string& rel, const std::str
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
     if (header.empty())
-      header = split_csv_line(line);
+      header = core::split_csv_line(line);
     else
-      rows.push_back(split_csv_line(line));
+      rows.push_back(core::split_csv_line(line));
   }
   std::string s = "<h3>" + html_escape(caption) + "</h3>\n<p class=\"note\"><a href=\"" + url_of(rel) +
                   "\">" + html_escape(rel) + "</a>";

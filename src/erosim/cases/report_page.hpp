@@ -59,9 +59,6 @@ std::string provenance_html(const core::Json& summary);
 /// A relative path as a URL in the page (each segment percent-encoded where it needs it).
 std::string url_of(const std::string& rel);
 
-/// The cells of one CSV line (a quoted cell is read whole, without its quotes; '\r' dropped).
-std::vector<std::string> split_csv_line(const std::string& line);
-
 /// Read a whole file ("" when it cannot be read).
 std::string read_all(const std::filesystem::path& file);
 

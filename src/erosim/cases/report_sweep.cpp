@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "erosim/cases/report_page.hpp"
+#include "erosim/core/csv.hpp"
 #include "erosim/core/html.hpp"
 
 namespace erosim::cases {
@@ -20,7 +21,7 @@ std::string rows_html(const fs::path& dir) {
   std::ifstream in(dir / "sweep.csv");
   std::string line;
   if (!std::getline(in, line)) return "<p class=\"note\">No sweep.csv in this folder.</p>\n";
-  const std::vector<std::string> header = split_csv_line(line);
+  const std::vector<std::string> header = core::split_csv_line(line);
   std::string s =
       "<p class=\"note\">One row per case: <a href=\"sweep.csv\">sweep.csv</a>. Each id links to "
       "that case's own report.</p>\n<table>\n<tr>";
@@ -32,7 +33,7 @@ std::string rows_html(const fs::path& dir) {
   s += "</tr>\n";
   while (std::getline(in, line)) {
     if (line.empty()) continue;
-    const std::vector<std::string> cells = split_csv_line(line);
+    const std::vector<std::string> cells = core::split_csv_line(line);
     s += "<tr>";
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const std::string& c = cells[i];

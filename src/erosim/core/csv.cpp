@@ -19,9 +19,33 @@ std::string trim(std::string_view s) {
   return std::string(s.substr(a, b - a));
 }
 
-/// The cells of one line. A cell in double quotes (RFC 4180, as spreadsheets and CsvWriter write a
-/// cell holding a comma) is one cell, with "" read as a quote.
-std::vector<std::string> split(std::string_view line) {
+/// A cell as a message shows it: control characters (a NUL would cut the message) as '?', and at
+/// most 60 characters (a 2 MB cell is not echoed whole).
+std::string shown(const std::string& cell) {
+  std::string s;
+  for (char c : cell.substr(0, 60)) s += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
+  if (cell.size() > 60) s += "... (" + std::to_string(cell.size()) + " characters)";
+  return s;
+}
+
+/// The header's column names as a message lists them (each as shown()).
+std::string shown_columns(const std::vector<std::string>& columns) {
+  std::vector<std::string> s;
+  for (const auto& c : columns) s.push_back(shown(c));
+  return join(s);
+}
+
+bool parse_double(const std::string& s, double& v) {
+  if (s.empty()) return false;
+  const char* b = s.data();
+  const char* e = s.data() + s.size();
+  if (*b == '+') ++b;
+  auto [p, ec] = std::from_chars(b, e, v);
+  return ec == std::errc() && p == e;
+}
+}  // namespace
+
+std::vector<std::string> split_csv_line(std::string_view line) {
   std::vector<std::string> cells;
   std::string cell;
   bool quoted = false;
@@ -50,32 +74,6 @@ std::vector<std::string> split(std::string_view line) {
   return cells;
 }
 
-/// A cell as a message shows it: control characters (a NUL would cut the message) as '?', and at
-/// most 60 characters (a 2 MB cell is not echoed whole).
-std::string shown(const std::string& cell) {
-  std::string s;
-  for (char c : cell.substr(0, 60)) s += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
-  if (cell.size() > 60) s += "... (" + std::to_string(cell.size()) + " characters)";
-  return s;
-}
-
-/// The header's column names as a message lists them (each as shown()).
-std::string shown_columns(const std::vector<std::string>& columns) {
-  std::vector<std::string> s;
-  for (const auto& c : columns) s.push_back(shown(c));
-  return join(s);
-}
-
-bool parse_double(const std::string& s, double& v) {
-  if (s.empty()) return false;
-  const char* b = s.data();
-  const char* e = s.data() + s.size();
-  if (*b == '+') ++b;
-  auto [p, ec] = std::from_chars(b, e, v);
-  return ec == std::errc() && p == e;
-}
-}  // namespace
-
 CsvTable CsvTable::read(const std::filesystem::path& file, const std::vector<std::string>& text_columns) {
   return parse(read_text_file(file), file.string(), text_columns);
 }
@@ -101,7 +99,7 @@ CsvTable CsvTable::parse(std::string_view text, std::string name,
       if (nl == text.size()) break;
       continue;
     }
-    auto cells = split(line);
+    auto cells = split_csv_line(line);
     if (!header_seen) {
       t.columns_ = cells;
       t.values_.assign(cells.size(), {});
@@ -256,7 +254,10 @@ namespace {
 std::string csv_cell(const std::string& cell) {
   if (cell.find_first_of(",\"\n\r") == std::string::npos) return cell;
   std::string q = "\"";
-  for (char c : cell) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  for (char c : cell) {
+    q += c;
+    if (c == '"') q += '"';  // a quote inside is doubled
+  }
   return q + "\"";
 }
 }  // namespace

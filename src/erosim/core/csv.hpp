@@ -10,6 +10,10 @@
 
 namespace erosim::core {
 
+/// The cells of one CSV line, each trimmed of blanks. A cell in double quotes (RFC 4180, as
+/// spreadsheets and CsvWriter write a cell holding a comma) is one cell, with "" read as a quote.
+std::vector<std::string> split_csv_line(std::string_view line);
+
 /// A numeric CSV table read from a file.
 class CsvTable {
  public:
