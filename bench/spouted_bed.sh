@@ -2,10 +2,12 @@
 # The speed target of issue 15 part 4: the spouted bed of Van Buijtenen et al. (2011)
 # (cases/cfddem/spouted_bed.toml: 24 500 grains of 3 mm, 23 200 cells, k-epsilon, DEM step
 # 1.136e-5 s, fluid step 1e-3 s) for 5 s of simulated time in under 15 minutes on 2 cores. Prints
-# the wall time of the settling and of the coupled run, the particle-steps per second and the split
-# between the coupling phases (fluid, DEM, coupling = forces + void fraction + source), and the
+# the wall time of the settling and of the coupled run, the particle-steps per second, the split
+# between the coupling phases (fluid, DEM, coupling = forces + void fraction + source) and within
+# the DEM (integration, neighbour lists, pair forces, reduction with the fluid force), and the
 # profile's spout measures. Not a test: run it on an idle machine.
-#   bench/spouted_bed.sh [build/erosim] [threads] [end_time_s] [output dir]
+#   bench/spouted_bed.sh [build/erosim] [threads] [end_time_s] [output dir] [erosim options...]
+# e.g. bench/spouted_bed.sh build/erosim 2 1 out/sb --set cfddem.neighbour_skin_m=0.0015
 # A shorter end_time_s (e.g. 1) gives the per-step cost to extrapolate from; the profile then
 # averages from end_time_s / 5.
 set -euo pipefail
@@ -17,6 +19,10 @@ out=${4:-$(mktemp -d)/spouted_bed}
 extra=()
 if [ "$end" != "5" ]; then
   extra=(--set "cfddem.end_time_s=$end" --set "output.grain_velocity_profile.start_s=$(python3 -c "print($end / 5)")")
+fi
+if [ $# -gt 4 ]; then
+  shift 4
+  extra+=("$@")
 fi
 start=$(date +%s.%N)
 OMP_WAIT_POLICY=passive "$exe" run cases/cfddem/spouted_bed.toml -o "$out" --threads "$threads" \
@@ -38,6 +44,11 @@ print(f"  wall time {wall:.0f} s ({wall / 60:.1f} min), of which the coupled run
 print(f"  {steps:.3g} particle-steps in the coupled run, {steps / dem:.3g} per second of DEM phase")
 print(f"  phases: fluid {fluid:.0f} s ({100 * fluid / run:.0f} %), DEM {dem:.0f} s ({100 * dem / run:.0f} %), "
       f"coupling {coupling:.0f} s ({100 * coupling / run:.0f} %)")
+dp = s.get("dem_phase_wall_time")
+if dp:
+    print("  DEM phases: " + ", ".join(f"{k[:-2]} {v:.0f} s" for k, v in dp.items() if v > 0) +
+          f"; {s.get('neighbour_builds', 0)} neighbour-list builds "
+          f"(one per {s['fluid_steps'] * s['dem_steps_per_fluid_step'] / max(1, s.get('neighbour_builds', 1)):.1f} DEM steps)")
 g = s.get("grain_velocity_profile", {})
 print(f"  at z = {g.get('z_m')} m from {g.get('averaged_from_s')} s: peak {g.get('peak_velocity_m_per_s')} m/s "
       f"at x = {g.get('peak_x_m')} m, spout width {g.get('spout_width_m')} m")

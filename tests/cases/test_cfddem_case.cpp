@@ -93,6 +93,29 @@ TEST(CfdDemCase, PrescribedPressureHistory) {
   EXPECT_NEAR(rows.back()[5], 50.0, 1e-9);  // inlet_pressure_pa
 }
 
+// The DEM's own split and list builds of the coupled run are in summary.json (the benchmarks read
+// them), and [cfddem] neighbour_skin_m sets the Verlet skin: a skin four times the default
+// (half the mean radius) never needs more list builds.
+TEST(CfdDemCase, NeighbourSkinAndTheDemPhaseSplit) {
+  const auto times = [](const std::string& skin) {
+    return "end_time_s = 0.02\nfluid_time_step_s = 1e-3\ndem_time_step_s = 2.5e-5\n" + skin;
+  };
+  const CaseRun thin = run_case(tiny(times("")));
+  const CaseRun thick = run_case(tiny(times("neighbour_skin_m = 0.002\n")));
+  ASSERT_EQ(thin.cli.code, 0) << thin.cli.err;
+  ASSERT_EQ(thick.cli.code, 0) << thick.cli.err;
+  auto a = erosim::core::Json::parse(slurp(thin.out / "summary.json"));
+  auto b = erosim::core::Json::parse(slurp(thick.out / "summary.json"));
+  for (const char* k : {"integrate_s", "neighbour_s", "pair_and_wall_forces_s", "reduce_s"})
+    EXPECT_TRUE(a["dem_phase_wall_time"].find(k)) << k;
+  EXPECT_LE(b["neighbour_builds"].as_double(), a["neighbour_builds"].as_double());
+
+  const CaseRun bad = run_case(tiny(times("neighbour_skin_m = -0.001\n")));
+  EXPECT_EQ(bad.cli.code, 2);
+  EXPECT_NE(bad.cli.err.find("cfddem.neighbour_skin_m"), std::string::npos) << bad.cli.err;
+  EXPECT_FALSE(fs::exists(bad.out / "summary.json"));
+}
+
 TEST(CfdDemCase, UnknownDragModelListsTheValidNames) {
   const CaseRun r = run_case(tiny() + "[coupling]\ndrag = \"ergun\"\n");
   EXPECT_EQ(r.cli.code, 2);

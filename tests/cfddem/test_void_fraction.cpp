@@ -109,6 +109,43 @@ TEST(CellLocator, StructuredBoxAndGeneralPathAgreeWithBruteForce) {
   }
 }
 
+// The structured locator tests containment on the cell's box; it must be the face-plane test of the
+// general path (outward face normals, the same tolerance), for points and for spheres.
+TEST(CellLocator, BoxTestsOfAStructuredMeshAreTheFacePlaneTests) {
+  const mesh::Mesh m = box_mesh(0.04, 0.03, 0.05, 4, 3, 5, 3.0);
+  const CellLocator loc(m);
+  ASSERT_TRUE(loc.structured());
+  const double tol = 1e-10 * std::cbrt(m.total_volume() / m.n_cells());
+  // signed distance of x beyond face f of cell c (outward positive)
+  const auto beyond = [&](label c, label f, const Vec3& x) {
+    Vec3 a = m.face_areas()[f];
+    if (m.owner()[f] != c) a = -a;
+    return core::dot(x - m.face_centres()[f], a) / m.face_mag_areas()[f];
+  };
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> u(-0.005, 0.055), ur(0.0005, 0.006);
+  int inside = 0, spheres_inside = 0;
+  for (int t = 0; t < 3000; ++t) {
+    const Vec3 x{u(gen), u(gen), u(gen)};
+    const double r = ur(gen);
+    const label home = loc.locate(x);
+    for (label c : {label{0}, label{m.n_cells() / 2}, home}) {
+      if (c < 0) continue;
+      bool planes = true, sphere = true;
+      for (label f : m.cell_faces(c)) {
+        planes = planes && beyond(c, f, x) <= tol;
+        sphere = sphere && beyond(c, f, x) <= -r;
+      }
+      EXPECT_EQ(loc.contains(c, x), planes) << "cell " << c << " x " << x.x << " " << x.y << " " << x.z;
+      EXPECT_EQ(loc.sphere_inside(c, x, r), sphere) << "cell " << c << " r " << r;
+      inside += planes;
+      spheres_inside += sphere;
+    }
+  }
+  EXPECT_GT(inside, 500);  // both answers were tested
+  EXPECT_GT(spheres_inside, 50);
+}
+
 TEST(VoidFraction, ConservativeForEveryModel) {
   const mesh::Mesh m = box_mesh(0.04, 0.03, 0.05, 4, 3, 5);
   const CellLocator loc(m);

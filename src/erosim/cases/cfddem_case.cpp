@@ -43,6 +43,15 @@
 namespace erosim::cases {
 namespace {
 
+/// The DEM engine's phase split (s), for summary.json: where the DEM phase of the coupling goes.
+core::Json dem_phase_split(const dem::Simulation& sim) {
+  core::Json j = core::Json::object();
+  for (int k = 0; k < static_cast<int>(dem::Phase::count); ++k)
+    j[std::string(dem::phase_name(static_cast<dem::Phase>(k))) + "_s"] =
+        sim.phase_seconds()[static_cast<std::size_t>(k)];
+  return j;
+}
+
 using dem::Vec3;
 
 struct Region {
@@ -64,6 +73,7 @@ class CfdDemCase final : public CaseType {
     dem_dt_ = times.dem_step;
     output_interval_ = times.output_interval;
     substeps_ = times.substeps;
+    skin_ = times.neighbour_skin;
 
     const core::Section v = root.section_or_empty("void_fraction");
     auto& vo = settings_.void_fraction;
@@ -204,6 +214,7 @@ class CfdDemCase final : public CaseType {
     ds.contact = contact_;
     ds.gravity = settings_.fluid.gravity;
     ds.time_step = dem_dt_;
+    ds.skin = skin_;
     ds.domain = rig_->dem_domain(rig_->height());
     dem::Simulation sim(materials_, ds);
     for (const auto& w : rig_->dem_walls()) sim.walls().push_back(w);
@@ -234,6 +245,9 @@ class CfdDemCase final : public CaseType {
                      sim.particles().size(), r.time, r.ke_ratio, settle_clock.seconds());
     }
     const double t0 = sim.time();
+    // the DEM's own phase split and list builds, of the coupled run only (not the settling)
+    sim.reset_phase_seconds();
+    const std::int64_t builds_at_start = sim.neighbour_builds();
 
     // ---- fluid ----
     const cfd::FvMesh fv(mesh_);
@@ -402,6 +416,8 @@ class CfdDemCase final : public CaseType {
       prof[std::string(cfddem::phase_name(static_cast<cfddem::CouplingPhase>(k))) + "_s"] =
           solver.timers().seconds[static_cast<std::size_t>(k)];
     r["phase_wall_time"] = prof;
+    r["dem_phase_wall_time"] = dem_phase_split(sim);
+    r["neighbour_builds"] = sim.neighbour_builds() - builds_at_start;
     r["wall_time_s"] = wall;
     if (profile) r["grain_velocity_profile"] = write_profile(ctx, *profile);
     if (ctx.out) {
@@ -507,7 +523,7 @@ class CfdDemCase final : public CaseType {
   std::vector<FeedInput> feed_inputs_;
   mesh::Mesh mesh_;
   std::optional<dem::Region> insert_region_;
-  double end_time_ = 0, dem_dt_ = 0, output_interval_ = 0;
+  double end_time_ = 0, dem_dt_ = 0, output_interval_ = 0, skin_ = 0;
   int substeps_ = 1;
   double inlet_velocity_ = 0, outlet_pressure_ = 0;
   std::optional<PressureHistory> history_, velocity_history_;

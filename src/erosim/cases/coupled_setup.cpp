@@ -206,6 +206,7 @@ CoupledTimes read_coupled_times(const core::Section& c, cfddem::CoupledSettings&
                   fmt::format("a fluid step no longer than end_time_s = {} s", t.end_time));
   t.dem_step = c.get_positive("dem_time_step_s");
   t.output_interval = c.get_positive_or("output_interval_s", t.end_time / default_outputs);
+  t.neighbour_skin = c.get_non_negative_or("neighbour_skin_m", 0.0);
   // The coupling interval: a whole number of DEM steps per fluid step (error with the nearest).
   t.substeps = located(c, [&] {
     return cfddem::coupling_substeps(s.fluid_time_step, t.dem_step, c.key_path("dem_time_step_s"));

@@ -60,6 +60,7 @@ class PermeameterCase final : public CaseType {
     end_time_ = times.end_time;
     dem_dt_ = times.dem_step;
     output_interval_ = times.output_interval;
+    skin_ = times.neighbour_skin;
     basis_ = c.get_choice_or("loss_basis", {"fines", "sample"}, "fines");
     // the dissertation's thresholds: 1 % of the fines for contact erosion (§5.3.2, Fig. 5-56), 2 % of
     // the sample for suffusion (§5.3.3, Fig. 5-66)
@@ -179,6 +180,7 @@ class PermeameterCase final : public CaseType {
     ds.contact = contact_;
     ds.gravity = settings_.fluid.gravity;
     ds.time_step = dem_dt_;
+    ds.skin = skin_;
     ds.domain = rig_->dem_domain(headroom);
     dem::Simulation sim(materials_, ds);
     for (const auto& w : rig_->dem_walls()) sim.walls().push_back(w);
@@ -661,7 +663,7 @@ class PermeameterCase final : public CaseType {
   std::vector<LayerInput> layers_;
   std::optional<TimeSeries> top_;
   bool flow_rate_ = false, fixed_grains_ = false, closed_base_ = false;
-  double end_time_ = 0, dem_dt_ = 0, output_interval_ = 0, threshold_ = 1, fines_diameter_ = 0;
+  double end_time_ = 0, dem_dt_ = 0, output_interval_ = 0, skin_ = 0, threshold_ = 1, fines_diameter_ = 0;
   double cloud_fraction_ = 0.3;
   std::string basis_ = "fines";
   dem::SettleCriteria settle_;

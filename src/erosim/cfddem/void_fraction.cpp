@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 #include <utility>
 
 #include "erosim/core/error.hpp"
@@ -87,6 +88,10 @@ bool CellLocator::try_structured() {
     if (slot >= 0) return false;
     slot = c;
   }
+  cell_lo_.resize(static_cast<std::size_t>(m.n_cells()));
+  cell_hi_.resize(static_cast<std::size_t>(m.n_cells()));
+  for (label c = 0; c < m.n_cells(); ++c)
+    std::tie(cell_lo_[static_cast<std::size_t>(c)], cell_hi_[static_cast<std::size_t>(c)]) = cell_box(m, c);
   return true;
 }
 
@@ -140,11 +145,31 @@ void CellLocator::build_bins() {
 }
 
 bool CellLocator::contains(label c, const Vec3& x) const {
+  if (structured_) {  // a box: the same planes, axis-aligned
+    const Vec3 &a = cell_lo_[static_cast<std::size_t>(c)], &b = cell_hi_[static_cast<std::size_t>(c)];
+    return x.x >= a.x - tol_ && x.x <= b.x + tol_ && x.y >= a.y - tol_ && x.y <= b.y + tol_ &&
+           x.z >= a.z - tol_ && x.z <= b.z + tol_;
+  }
   const mesh::Mesh& m = *mesh_;
   for (label f : m.cell_faces(c)) {
     Vec3 s = m.face_areas()[f];
     if (m.owner()[f] != c) s = -s;
     if (core::dot(x - m.face_centres()[f], s) > tol_ * m.face_mag_areas()[f]) return false;
+  }
+  return true;
+}
+
+bool CellLocator::sphere_inside(label c, const Vec3& x, double r) const {
+  if (structured_) {
+    const Vec3 &a = cell_lo_[static_cast<std::size_t>(c)], &b = cell_hi_[static_cast<std::size_t>(c)];
+    return x.x - a.x >= r && b.x - x.x >= r && x.y - a.y >= r && b.y - x.y >= r && x.z - a.z >= r &&
+           b.z - x.z >= r;
+  }
+  const mesh::Mesh& m = *mesh_;
+  for (label f : m.cell_faces(c)) {
+    Vec3 s = m.face_areas()[f];
+    if (m.owner()[f] != c) s = -s;
+    if (core::dot(x - m.face_centres()[f], s) > -r * m.face_mag_areas()[f]) return false;
   }
   return true;
 }
@@ -236,15 +261,6 @@ std::vector<Vec3> divided_sub_points(int shells, int directions) {
 namespace {
 
 // The sphere (x, r) lies inside cell c at distance >= r from every face plane.
-bool sphere_inside(const mesh::Mesh& m, label c, const Vec3& x, double r) {
-  for (label f : m.cell_faces(c)) {
-    Vec3 s = m.face_areas()[f];
-    if (m.owner()[f] != c) s = -s;
-    if (core::dot(x - m.face_centres()[f], s) > -r * m.face_mag_areas()[f]) return false;
-  }
-  return true;
-}
-
 double kernel(KernelShape k, double q) {  // q = r/h in [0, 1]
   if (q > 1) return 0;
   if (k == KernelShape::gaussian) {
@@ -288,7 +304,7 @@ CouplingWeights coupling_weights(const CellLocator& loc, const std::vector<Vec3>
       w.outside.push_back(i);
       w.outside_volume += 4.0 / 3.0 * pi_v * r[i] * r[i] * r[i];
     } else if (opt.model == VoidFractionModel::centre ||
-               (opt.model == VoidFractionModel::divided && sphere_inside(m, home, x[i], r[i]))) {
+               (opt.model == VoidFractionModel::divided && loc.sphere_inside(home, x[i], r[i]))) {
       acc.emplace_back(home, 1.0);
     } else if (opt.model == VoidFractionModel::divided) {
       for (const Vec3& p : sub) {

@@ -48,6 +48,8 @@ class CellLocator {
   label locate(const Vec3& x) const;
   /// Whether cell c holds x (planes of its faces, tolerance 1e-10 of the cell size).
   bool contains(label c, const Vec3& x) const;
+  /// Whether the sphere (x, r) lies inside cell c (on the inner side of every face plane by r).
+  bool sphere_inside(label c, const Vec3& x, double r) const;
   /// Cells whose centre lies within distance r of x (appended to `out`, which is cleared first).
   void cells_within(const Vec3& x, double r, std::vector<label>& out) const;
 
@@ -68,6 +70,8 @@ class CellLocator {
   bool structured_ = false;
   std::array<std::vector<double>, 3> lines_;
   std::vector<label> ijk_cell_;
+  /// the box of each cell (structured meshes): containment without the face loop
+  std::vector<Vec3> cell_lo_, cell_hi_;
   // bins (bounding boxes of cells, and cell centres)
   std::array<int, 3> nb_{1, 1, 1};
   Vec3 bin_size_;

@@ -220,6 +220,7 @@ std::vector<double> Simulation::restore(std::string_view data) {
   refresh_wall_reach();
   build_wall_candidates(false);  // (derived data: not in the checkpoint)
   pair_result_.assign(nl_.pairs(), PairResult{});
+  pair_acting_.assign(nl_.pairs(), 0);
   max_disp2_ = 0;
   stale_ = false;
   setup_done_ = true;

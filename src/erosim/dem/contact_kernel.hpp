@@ -38,9 +38,13 @@ inline double contact_reach(const ContactModel& m, double r_star, const PairCoef
 }
 
 /// Evaluate one contact. Returns false (and clears the history) when there is no contact.
+/// Always inlined into the pair and wall loops: the input stays in registers and the quantities a
+/// slot combination does not read (i_roll without EPSD, r_min without linear cohesion) are never
+/// computed.
 template <NormalKind N, RollingKind R, CohesionKind C>
-inline bool contact_force(const ContactModel& m, const PairCoefficients& pc, const ContactInput& in,
-                          ContactHistory& h, double dt, ContactOutput& out) {
+[[gnu::always_inline]] inline bool contact_force(const ContactModel& m, const PairCoefficients& pc,
+                                                 const ContactInput& in, ContactHistory& h, double dt,
+                                                 ContactOutput& out) {
   const double delta = in.delta;
   double reach = 0.0;  // JKR necks hold down to delta_c < 0 once formed
   if constexpr (C == CohesionKind::jkr) {

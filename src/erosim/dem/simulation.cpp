@@ -593,6 +593,7 @@ void Simulation::rebuild_neighbours() {
   // The old list becomes the spare: no reallocation while the size is steady.
   std::swap(nl_, spare_list_);
   pair_result_.resize(nl_.pairs());
+  pair_acting_.assign(nl_.pairs(), 0);
   x_at_build_ = p_.x;
   refresh_wall_reach();
   build_wall_candidates(true);
@@ -690,6 +691,7 @@ void Simulation::pair_forces() {
     const std::uint64_t* wmask = wall_mask_.data();
     const bool all_walls = always == ~std::uint64_t{0};
     PairResult* pr = pair_result_.data();
+    std::uint8_t* acting = pair_acting_.data();
     Vec3* wpart = wall_part_.data();
     const PairCoefficients* tab = materials_.table().data();
     const int stride = materials_.stride();
@@ -708,7 +710,7 @@ void Simulation::pair_forces() {
     const long* rg = thread_ranges(nt).data();
 #pragma omp parallel num_threads(nt) if (nt > 1)                                                        \
     firstprivate(x, v, w, rad, mass, inr, mat, fo, to, off, partner, hist, whist, wmask, all_walls, pr, \
-                 wpart, tab, stride, g, dt, periodic, nwall, np, always_on, wl, wpt, wreach, rg, nt)
+                 acting, wpart, tab, stride, g, dt, periodic, nwall, np, always_on, wl, wpt, wreach, rg, nt)
     for (int th = omp_get_thread_num(); th < nt; th += omp_get_num_threads())
       for (long b = rg[th] / wall_block; b < (rg[th + 1] + wall_block - 1) / wall_block; ++b) {
         Vec3* part = wpart + static_cast<std::size_t>(b) * nwall;
@@ -762,7 +764,7 @@ void Simulation::pair_forces() {
             const double rs = ri + rj;
             ContactHistory& h = hist[q];
             if (r2 >= rs * rs && !h.touching) {
-              pr[q] = PairResult{};
+              acting[q] = 0;
               continue;
             }
             const double dist = std::sqrt(r2);
@@ -781,13 +783,14 @@ void Simulation::pair_forces() {
             in.r_min = std::min(ri, rj);
             ContactOutput o;
             if (!contact_force<N, R, C>(model, row[mat[j]], in, h, dt, o)) {
-              pr[q] = PairResult{};
+              acting[q] = 0;
               continue;
             }
             const Vec3 c = cross(in.n, o.f_tangential);
             F += o.force;
             T += c * (-ai) + o.rolling_torque;
             pr[q] = PairResult{o.force, c * (-aj) - o.rolling_torque};
+            acting[q] = 1;
           }
           fo[i] = F;
           to[i] = T;
@@ -802,6 +805,7 @@ void Simulation::wall_forces_and_reduce(bool and_final_integrate, bool with_rang
   const std::uint32_t* roff = nl_.rev_offset.data();
   const std::uint32_t* rpair = nl_.rev_pair.data();
   const PairResult* pr = pair_result_.data();
+  const std::uint8_t* acting = pair_acting_.data();
   Vec3* fo = p_.f.data();
   Vec3* to = p_.t.data();
   const bool kick = and_final_integrate;
@@ -822,7 +826,9 @@ void Simulation::wall_forces_and_reduce(bool and_final_integrate, bool with_rang
       const std::size_t i = static_cast<std::size_t>(il);
       Vec3 F = fo[i], T = to[i];
       for (std::uint32_t r = roff[i]; r < roff[i + 1]; ++r) {
-        const PairResult& pq = pr[rpair[r]];
+        const std::uint32_t q = rpair[r];
+        if (!acting[q]) continue;  // (a pair without force adds zeros)
+        const PairResult& pq = pr[q];
         F -= pq.force;
         T += pq.torque_j;
       }

@@ -212,6 +212,9 @@ class Simulation {
     Vec3 force, torque_j;
   };
   std::vector<PairResult> pair_result_;
+  /// 1 where the pair carried a force at the last evaluation: only those slots of pair_result_ are
+  /// written and read back (most listed pairs do not touch; a byte each instead of 48).
+  std::vector<std::uint8_t> pair_acting_;
   std::vector<Vec3> x_at_build_;
   /// Static plane and cylinder walls within reach + skin of each particle at the last build (bit k:
   /// wall k < 64); the other walls (moving, meshes) are in always_walls_ and checked every step.
