@@ -214,7 +214,6 @@ class CfdDemCase final : public CaseType {
     ds.contact = contact_;
     ds.gravity = settings_.fluid.gravity;
     ds.time_step = dem_dt_;
-    ds.skin = skin_;
     ds.domain = rig_->dem_domain(rig_->height());
     dem::Simulation sim(materials_, ds);
     for (const auto& w : rig_->dem_walls()) sim.walls().push_back(w);
@@ -245,6 +244,8 @@ class CfdDemCase final : public CaseType {
                      sim.particles().size(), r.time, r.ke_ratio, settle_clock.seconds());
     }
     const double t0 = sim.time();
+    // the coupled run's Verlet skin (the settling keeps the default: its grains are slow and packed)
+    if (skin_ > 0) sim.set_skin(skin_);
     // the DEM's own phase split and list builds, of the coupled run only (not the settling)
     sim.reset_phase_seconds();
     const std::int64_t builds_at_start = sim.neighbour_builds();
@@ -554,6 +555,13 @@ void register_cfddem_case(CaseRegistry& r) {
            {{"cfddem.end_time_s", "s", "", "> 0", "simulated time after settling"},
             {"cfddem.fluid_time_step_s", "s", "", "> 0", "fluid step"},
             {"cfddem.dem_time_step_s", "s", "", "divides the fluid step", "DEM step"},
+            {"cfddem.neighbour_skin_m", "m", "half the mean radius", ">= 0",
+             "DEM Verlet skin of the coupled run (thicker: fewer list builds with fast grains)"},
+            {"fluid.pressure_tolerance", "-", "1e-9", "[1e-14, 1e-2]",
+             "pressure solve: normalised residual (OpenFOAM tolerance; CFDEM tutorials 1e-6)"},
+            {"fluid.pressure_rel_tol", "-", "0.01", "[0, 0.5]", "non-final pressure corrections: relTol"},
+            {"fluid.velocity_tolerance", "-", "1e-10", "[1e-14, 1e-2]",
+             "momentum solve: normalised residual (CFDEM tutorials 1e-5)"},
             {"mesh.shape", "-", "\"box\"", "box|cylinder", "column shape"},
             {"mesh.size_m", "m", "", "> 0", "box column [lx, ly, lz]"},
             {"mesh.cells", "-", "", ">= 1", "box cells [nx, ny, nz]"},

@@ -148,6 +148,14 @@ cfddem::CoupledSettings read_coupled_settings(const core::Section& root) {
   s.turbulence = f.get_model_or("turbulence", cfd::turbulence_models(), "laminar");
   s.fluid.pressure_includes_hydrostatic = f.get_bool_or("pressure_includes_hydrostatic", false);
   s.fluid.gravity = read_gravity(root);
+  // The linear solvers' stopping rules (OpenFOAM fvSolution: tolerance on the normalised residual,
+  // relTol of the non-final pressure corrections; the final one solves to the tolerance). The
+  // defaults are tight; CFDEM's tutorials use 1e-6 (p) and 1e-5 (U, k, epsilon).
+  auto& pc = s.pimple;
+  pc.p_solver.tolerance = f.get_in_range_or("pressure_tolerance", 1e-14, 1e-2, pc.p_solver.tolerance);
+  pc.p_final_solver.tolerance = pc.p_solver.tolerance;
+  pc.p_solver.rel_tol = f.get_in_range_or("pressure_rel_tol", 0.0, 0.5, pc.p_solver.rel_tol);
+  pc.u_solver.tolerance = f.get_in_range_or("velocity_tolerance", 1e-14, 1e-2, pc.u_solver.tolerance);
 
   const core::Section cp = root.section_or_empty("coupling");
   s.drag = cp.get_model_or("drag", cfddem::drag_models(), "di_felice");

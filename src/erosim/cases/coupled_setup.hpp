@@ -85,9 +85,9 @@ void read_coupled_turbulence(cfddem::CoupledSettings& s, const core::Section& ro
 struct CoupledTimes {
   double end_time = 0, dem_step = 0, output_interval = 0;
   int substeps = 1;
-  /// neighbour_skin_m: the DEM's Verlet skin (m); 0 (the default): half the mean grain radius. A
-  /// thicker skin rebuilds the neighbour list less often (fast grains, a spout) and lists more
-  /// pairs that do not touch.
+  /// neighbour_skin_m: the DEM's Verlet skin (m) in the coupled run; 0 (the default): half the mean
+  /// grain radius. A thicker skin rebuilds the neighbour list less often (fast grains, a spout) and
+  /// lists more pairs that do not touch. (`cfddem` settles its fill with the default.)
   double neighbour_skin = 0;
 };
 CoupledTimes read_coupled_times(const core::Section& c, cfddem::CoupledSettings& s, int default_outputs);
