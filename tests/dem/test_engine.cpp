@@ -47,6 +47,30 @@ TEST(Engine, ResultsIndependentOfThreadCount) {
   }
 }
 
+// The transpose of the half list (built in parallel, one range of pairs per thread) holds for each
+// particle j exactly the pairs (i, j), in increasing pair order, whatever the number of threads.
+TEST(Engine, TransposedListHoldsEachPartnersPairsInPairOrder) {
+  for (int k = 1; k <= 3; ++k) {
+    omp_set_num_threads(k);
+    Simulation s = poured_box(700);
+    s.setup();
+    s.run(200);  // some rebuilds, with contact history carried
+    const NeighbourList& nl = s.neighbours();
+    const std::size_t n = s.particles().size();
+    ASSERT_EQ(nl.rev_offset.size(), n + 1);
+    ASSERT_EQ(nl.rev_pair.size(), nl.pairs());
+    ASSERT_GT(nl.pairs(), 100u);  // a loose cloud still has pairs in its list
+    std::vector<std::vector<std::uint32_t>> expected(n);
+    for (std::uint32_t q = 0; q < nl.pairs(); ++q) expected[nl.partner[q]].push_back(q);
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::vector<std::uint32_t> got(nl.rev_pair.begin() + nl.rev_offset[j],
+                                           nl.rev_pair.begin() + nl.rev_offset[j + 1]);
+      ASSERT_EQ(got, expected[j]) << "particle " << j << " on " << k << " threads";
+    }
+  }
+  omp_set_num_threads(omp_get_num_procs());
+}
+
 // Rebuilding the list every step (vanishing skin) must not change a frictional, spinning
 // collision at all: the tangential and rolling history are carried over.
 TEST(Engine, ContactHistorySurvivesRebuilds) {

@@ -562,7 +562,7 @@ void Simulation::rebuild_neighbours() {
   nl.offset[0] = 0;
   for (std::size_t i = 0; i < n; ++i) nl.offset[i + 1] = nl.offset[i] + count_[i + 1];
   nl.partner.resize(nl.offset[n]);
-  nl.history.assign(nl.partner.size(), ContactHistory{});
+  nl.history.resize(nl.partner.size());  // every entry is written below (carried over or cleared)
 #pragma omp parallel for schedule(static, 1) if (par)
   for (int t = 0; t < nthreads; ++t) {
     const auto ts = static_cast<std::size_t>(t);
@@ -571,25 +571,19 @@ void Simulation::rebuild_neighbours() {
                 nl.partner.begin() + nl.offset[thread_first_[ts]]);
   }
 
-  // Carry the contact history over: both lists are sorted by partner within each particle.
-  if (nl_.offset.size() == n + 1) {
+  // Carry the contact history over (both lists are sorted by partner within each particle); a new
+  // pair starts with a clear history. One parallel pass writes every entry.
+  const bool have_old = nl_.offset.size() == n + 1;
 #pragma omp parallel for schedule(static) if (par)
-    for (long il = 0; il < nl_count; ++il) {
-      const std::size_t i = static_cast<std::size_t>(il);
-      std::uint32_t a = nl_.offset[i], ae = nl_.offset[i + 1];
-      for (std::uint32_t b = nl.offset[i]; b < nl.offset[i + 1] && a < ae; ++b) {
-        while (a < ae && nl_.partner[a] < nl.partner[b]) ++a;
-        if (a < ae && nl_.partner[a] == nl.partner[b]) nl.history[b] = nl_.history[a];
-      }
+  for (long il = 0; il < nl_count; ++il) {
+    const std::size_t i = static_cast<std::size_t>(il);
+    std::uint32_t a = have_old ? nl_.offset[i] : 0, ae = have_old ? nl_.offset[i + 1] : 0;
+    for (std::uint32_t b = nl.offset[i]; b < nl.offset[i + 1]; ++b) {
+      while (a < ae && nl_.partner[a] < nl.partner[b]) ++a;
+      nl.history[b] = a < ae && nl_.partner[a] == nl.partner[b] ? nl_.history[a] : ContactHistory{};
     }
   }
-  // Transpose, in increasing pair order (fixed summation order in the reduction).
-  nl.rev_offset.assign(n + 1, 0);
-  for (std::uint32_t j : nl.partner) ++nl.rev_offset[j + 1];
-  for (std::size_t i = 0; i < n; ++i) nl.rev_offset[i + 1] += nl.rev_offset[i];
-  nl.rev_pair.resize(nl.partner.size());
-  fill_.assign(nl.rev_offset.begin(), nl.rev_offset.end() - 1);
-  for (std::uint32_t q = 0; q < nl.partner.size(); ++q) nl.rev_pair[fill_[nl.partner[q]]++] = q;
+  transpose(nl, par ? nthreads : 1);
   // The old list becomes the spare: no reallocation while the size is steady.
   std::swap(nl_, spare_list_);
   pair_result_.resize(nl_.pairs());
@@ -600,6 +594,49 @@ void Simulation::rebuild_neighbours() {
   max_disp2_ = 0;
   stale_ = false;
   ++builds_;
+}
+
+void Simulation::transpose(NeighbourList& nl, int nthreads) {
+  // For each particle j the pairs (i, j) in increasing pair order (the fixed summation order of the
+  // reduction). The pairs are cut into one contiguous range per thread; each thread counts its
+  // range's partners, the counts become each thread's first slot per j (thread order = pair order),
+  // and each thread fills its slots in pair order: the serial counting sort's result, in parallel.
+  const std::size_t n = nl.offset.size() - 1, np = nl.partner.size();
+  const auto nt = static_cast<std::size_t>(std::max(1, nthreads));
+  rev_count_.resize(nt);
+  const std::uint32_t* partner = nl.partner.data();
+  const auto chunk = [&](std::size_t t) { return std::pair{np * t / nt, np * (t + 1) / nt}; };
+  nl.rev_offset.resize(n + 1);
+  nl.rev_pair.resize(np);
+#pragma omp parallel num_threads(static_cast <int>(nt)) if (nt > 1)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    for (std::size_t tt = t; tt < nt; tt += static_cast<std::size_t>(omp_get_num_threads())) {
+      auto& c = rev_count_[tt];
+      c.assign(n, 0);
+      const auto [q0, q1] = chunk(tt);
+      for (std::size_t q = q0; q < q1; ++q) ++c[partner[q]];
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      nl.rev_offset[0] = 0;
+      for (std::size_t j = 0; j < n; ++j) {
+        std::uint32_t slot = nl.rev_offset[j];
+        for (std::size_t tt = 0; tt < nt; ++tt) {
+          const std::uint32_t k = rev_count_[tt][j];
+          rev_count_[tt][j] = slot;
+          slot += k;
+        }
+        nl.rev_offset[j + 1] = slot;
+      }
+    }
+    for (std::size_t tt = t; tt < nt; tt += static_cast<std::size_t>(omp_get_num_threads())) {
+      auto& c = rev_count_[tt];
+      const auto [q0, q1] = chunk(tt);
+      for (std::size_t q = q0; q < q1; ++q) nl.rev_pair[c[partner[q]]++] = static_cast<std::uint32_t>(q);
+    }
+  }
 }
 
 void Simulation::refresh_wall_reach() {
@@ -622,6 +659,8 @@ const std::vector<long>& Simulation::thread_ranges(int nt) {
   const bool have_list = nl_.offset.size() == p_.size() + 1 && nl_.history.size() == nl_.partner.size();
   const long nblock = (n + wall_block - 1) / wall_block;
   std::vector<double> cum(static_cast<std::size_t>(nblock) + 1, 0.0);
+  // the blocks' work in parallel (a pass over every listed pair), summed in block order below
+#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1)
   for (long b = 0; b < nblock; ++b) {
     const long i0 = b * wall_block, i1 = std::min(n, i0 + wall_block);
     double wk = 3.0 * static_cast<double>(i1 - i0);
@@ -631,8 +670,9 @@ const std::vector<long>& Simulation::thread_ranges(int nt) {
       for (std::uint32_t q = nl_.offset[static_cast<std::size_t>(i0)];
            q < nl_.offset[static_cast<std::size_t>(i1)]; ++q)
         wk += nl_.history[q].touching ? 5.0 : 1.0;
-    cum[static_cast<std::size_t>(b) + 1] = cum[static_cast<std::size_t>(b)] + wk;
+    cum[static_cast<std::size_t>(b) + 1] = wk;
   }
+  for (long b = 0; b < nblock; ++b) cum[static_cast<std::size_t>(b) + 1] += cum[static_cast<std::size_t>(b)];
   ranges_.assign(static_cast<std::size_t>(nt) + 1, n);
   ranges_[0] = 0;
   long b = 0;

@@ -188,6 +188,7 @@ class Simulation {
   bool neighbours_stale() const;
   void rebuild_neighbours();
   void sort_particles(const std::vector<std::uint32_t>& cell_of);
+  void transpose(NeighbourList& nl, int nthreads);
   void build_wall_candidates(bool at_build);
   void refresh_wall_reach();
   const std::vector<long>& thread_ranges(int nt);
@@ -240,7 +241,7 @@ class Simulation {
   std::vector<Vec3> wall_part_;
   // rebuild buffers, kept between rebuilds
   std::vector<std::uint32_t> cell_start_, cell_particles_, cell_of_, count_, fill_;
-  std::vector<std::vector<std::uint32_t>> thread_pairs_;
+  std::vector<std::vector<std::uint32_t>> thread_pairs_, rev_count_;
   std::vector<std::size_t> thread_first_, thread_last_;
   std::int64_t sorts_ = 0;
   /// Particle ranges of the threads, the same in every loop of the step (each thread keeps its
