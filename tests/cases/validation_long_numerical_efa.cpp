@@ -73,7 +73,7 @@ namespace {
 erosim::core::Json cohesive_ef(double w) {
   return run_numerical_efa_case(
       "sand_5mm_cohesive.toml",
-      test_scratch_dir("erosim_validation_nefa_cohesion_trend") / ("w" + std::to_string(w)),
+      test_scratch_dir("erosim_validation_nefa_cohesion_trend") / std::string("w").append(std::to_string(w)),
       kTwoVelocitiesAtATime + " --set 'material[1].cohesion_work_j_per_m2=" + std::to_string(w) + "'");
 }
 
