@@ -144,34 +144,27 @@ void CellLocator::build_bins() {
   }
 }
 
-bool CellLocator::contains(label c, const Vec3& x) const {
+bool CellLocator::within_face_planes(label c, const Vec3& x, double margin) const {
   if (structured_) {  // a box: the same planes, axis-aligned
     const Vec3 &a = cell_lo_[static_cast<std::size_t>(c)], &b = cell_hi_[static_cast<std::size_t>(c)];
-    return x.x >= a.x - tol_ && x.x <= b.x + tol_ && x.y >= a.y - tol_ && x.y <= b.y + tol_ &&
-           x.z >= a.z - tol_ && x.z <= b.z + tol_;
+    return a.x - x.x <= margin && x.x - b.x <= margin && a.y - x.y <= margin && x.y - b.y <= margin &&
+           a.z - x.z <= margin && x.z - b.z <= margin;
   }
   const mesh::Mesh& m = *mesh_;
   for (label f : m.cell_faces(c)) {
     Vec3 s = m.face_areas()[f];
     if (m.owner()[f] != c) s = -s;
-    if (core::dot(x - m.face_centres()[f], s) > tol_ * m.face_mag_areas()[f]) return false;
+    if (core::dot(x - m.face_centres()[f], s) > margin * m.face_mag_areas()[f]) return false;
   }
   return true;
 }
 
+bool CellLocator::contains(label c, const Vec3& x) const {
+  return within_face_planes(c, x, tol_);
+}
+
 bool CellLocator::sphere_inside(label c, const Vec3& x, double r) const {
-  if (structured_) {
-    const Vec3 &a = cell_lo_[static_cast<std::size_t>(c)], &b = cell_hi_[static_cast<std::size_t>(c)];
-    return x.x - a.x >= r && b.x - x.x >= r && x.y - a.y >= r && b.y - x.y >= r && x.z - a.z >= r &&
-           b.z - x.z >= r;
-  }
-  const mesh::Mesh& m = *mesh_;
-  for (label f : m.cell_faces(c)) {
-    Vec3 s = m.face_areas()[f];
-    if (m.owner()[f] != c) s = -s;
-    if (core::dot(x - m.face_centres()[f], s) > -r * m.face_mag_areas()[f]) return false;
-  }
-  return true;
+  return within_face_planes(c, x, -r);
 }
 
 label CellLocator::locate(const Vec3& x) const {
@@ -260,7 +253,6 @@ std::vector<Vec3> divided_sub_points(int shells, int directions) {
 
 namespace {
 
-// The sphere (x, r) lies inside cell c at distance >= r from every face plane.
 double kernel(KernelShape k, double q) {  // q = r/h in [0, 1]
   if (q > 1) return 0;
   if (k == KernelShape::gaussian) {

@@ -61,6 +61,9 @@ class CellLocator {
  private:
   void build_bins();
   bool try_structured();
+  /// Whether x lies no farther than `margin` beyond every face plane of cell c (outward positive):
+  /// contains() with the tolerance, sphere_inside() with -r.
+  bool within_face_planes(label c, const Vec3& x, double margin) const;
   std::array<int, 3> bin_of(const Vec3& x) const;
 
   const mesh::Mesh* mesh_;

@@ -608,7 +608,8 @@ void Simulation::transpose(NeighbourList& nl, int nthreads) {
   const auto chunk = [&](std::size_t t) { return std::pair{np * t / nt, np * (t + 1) / nt}; };
   nl.rev_offset.resize(n + 1);
   nl.rev_pair.resize(np);
-#pragma omp parallel num_threads(static_cast <int>(nt)) if (nt > 1)
+  const int threads = static_cast<int>(nt);
+#pragma omp parallel num_threads(threads) if (nt > 1)
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     for (std::size_t tt = t; tt < nt; tt += static_cast<std::size_t>(omp_get_num_threads())) {
